@@ -1,0 +1,72 @@
+#include "harness/sim/kinematic_formation_run.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "harness/sim/unicycle.h"
+
+namespace harness {
+
+KinematicFormationRun::KinematicFormationRun(const formation::FormationConfig& config,
+                                             SegmentWorld world, const LaserSpec& laser,
+                                             const formation::Pose2& T_world_leader,
+                                             const Eigen::Vector2d& goal_world_m)
+    : config_(config), world_(std::move(world)), laser_(laser), attraction_(config.attraction) {
+  if (config_.shape_offsets_leader_m.empty()) {
+    throw std::invalid_argument("KinematicFormationRun needs a formation config with a shape");
+  }
+  const std::size_t count = config_.formation.robot_count();
+  for (formation::RobotIndex k = 0; k < count; ++k) {
+    controllers_.emplace_back(config_, k);
+    formation::RobotState state;
+    state.T_world_robot.translation_m = T_world_leader.transform_point(config_.shape_offsets_leader_m[k]);
+    state.T_world_robot.heading_rad = T_world_leader.heading_rad;
+    states_.push_back(state);
+  }
+  outputs_.resize(count);
+  attraction_.set_goal(goal_world_m);
+}
+
+void KinematicFormationRun::step() {
+  const std::size_t count = states_.size();
+  // Every robot decides on the states of the same instant, then all move.
+  formation::ControlInput input;
+  input.now_s = now_s_;
+  input.team.assign(states_.begin(), states_.end());
+  std::vector<formation::LaserScan> scans(count);
+  for (formation::RobotIndex k = 0; k < count; ++k) {
+    states_[k].stamp_s = now_s_;
+    input.team[k]->stamp_s = now_s_;
+  }
+  for (formation::RobotIndex k = 0; k < count; ++k) {
+    scans[k] = world_.scan(states_[k].T_world_robot, laser_, now_s_);
+    input.own = states_[k];
+    input.scan = &scans[k];
+    input.attraction = formation::Attraction{};
+    if (k == config_.formation.leader) {
+      input.attraction = attraction_.compute(states_[k], &scans[k], now_s_);
+      leader_status_ = input.attraction.status;
+    }
+    controllers_[k].step(input, &outputs_[k]);
+  }
+  const double dt_s = config_.controller.control_period_s;
+  for (formation::RobotIndex k = 0; k < count; ++k) {
+    const formation::VelocityCommand& command = outputs_[k].command;
+    states_[k].T_world_robot = integrate_unicycle(states_[k].T_world_robot, command, dt_s);
+    states_[k].linear_velocity_mps = command.linear_mps;
+    states_[k].angular_velocity_radps = command.angular_radps;
+  }
+  now_s_ += dt_s;
+}
+
+double KinematicFormationRun::formation_error_m() const {
+  const formation::Pose2& T_world_leader = states_[config_.formation.leader].T_world_robot;
+  double sum_sq = 0.0;
+  for (formation::RobotIndex k = 0; k < states_.size(); ++k) {
+    const Eigen::Vector2d rest_world = T_world_leader.transform_point(config_.shape_offsets_leader_m[k]);
+    sum_sq += (states_[k].T_world_robot.translation_m - rest_world).squaredNorm();
+  }
+  return std::sqrt(sum_sq / static_cast<double>(states_.size()));
+}
+
+}  // namespace harness

@@ -1,0 +1,2 @@
+# The formation stack (no Player dependency) and, in its own issue, the Player driver.
+add_subdirectory(stack)

@@ -1,0 +1,38 @@
+# libformation_stack: one robot's control cycle and everything it needs. No simulator and
+# no Player: the harness and the Player driver both link it, so there is one controller.
+add_library(formation_stack SHARED
+  src/config/load_formation_config.cpp
+  src/control/control_diagnostics.cpp
+  src/control/formation_controller.cpp
+  src/control/straight_line_attraction.cpp
+  src/environment/environment_force.cpp
+  src/environment/outlier_filter.cpp
+  src/environment/scan_pipeline.cpp
+  src/environment/scan_points.cpp
+  src/environment/split_and_merge.cpp
+  src/motion/motion_generator.cpp
+  src/structure/formation_spec.cpp
+  src/structure/spring_damper.cpp
+)
+add_library(formation::stack ALIAS formation_stack)
+set_target_properties(formation_stack PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME stack)
+target_include_directories(formation_stack PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(formation_stack
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp ${PCL_LIBRARIES})
+# PCL's include directories and definitions are applied to this target only.
+target_include_directories(formation_stack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(formation_stack PRIVATE ${PCL_DEFINITIONS})
+
+install(TARGETS formation_stack EXPORT FormationStackTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/formation DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ../config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/formation/config
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.md")

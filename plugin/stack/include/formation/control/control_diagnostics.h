@@ -1,0 +1,49 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formation/control/leader_attraction.h"
+#include "formation/environment/environment_force.h"
+#include "formation/environment/scan_pipeline.h"
+#include "formation/motion/motion_generator.h"
+#include "formation/structure/spring_damper.h"
+
+namespace formation {
+
+/// Why a robot is braking instead of following its forces.
+enum class SafeStopReason {
+  kNone,
+  kOwnStateInvalid,  ///< own pose or velocity not finite
+  kNoScan,           ///< follower without a scan yet
+  kScanStale,        ///< follower whose newest scan is older than scan_timeout_s
+  kTeammateStale,    ///< a linked teammate is stale or missing (policy kBrake)
+  kNoFreshLink,      ///< no linked teammate is fresh (policy kDropLinks)
+};
+
+/// Short stable name of a reason, for logs and reports ("teammate_stale", ...).
+const char* to_string(SafeStopReason reason);
+
+/// Everything one control cycle computed, for plots, logs and tests. Forces in world
+/// unless the name says robot frame.
+struct ControlDiagnostics {
+  double dt_s = 0.0;
+  bool is_leader = false;
+  SafeStopReason safe_stop = SafeStopReason::kNone;
+  /// Robots whose state was stale or missing this cycle (their links were not used).
+  std::vector<RobotIndex> stale_teammates;
+
+  StructureForce structure;  ///< SD_i with each link's term
+  Eigen::Vector2d damping_world_N = Eigen::Vector2d::Zero();      ///< D_i (followers)
+  Eigen::Vector2d environment_world_N = Eigen::Vector2d::Zero();  ///< E_i (followers)
+  EnvironmentForce environment;  ///< E_i in the robot frame, per segment
+  ProcessedScan scan;            ///< points and segments the follower used
+  Attraction attraction;         ///< G_L (leader)
+  Eigen::Vector2d total_world_N = Eigen::Vector2d::Zero();  ///< F_i or F_L, saturated
+  Eigen::Vector2d total_robot_N = Eigen::Vector2d::Zero();  ///< the same in the robot frame
+  bool total_saturated = false;
+  MotionStep motion;
+};
+
+}  // namespace formation

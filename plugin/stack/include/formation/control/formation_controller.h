@@ -1,0 +1,76 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "formation/common/laser_scan.h"
+#include "formation/common/robot_state.h"
+#include "formation/common/velocity_command.h"
+#include "formation/config/formation_config.h"
+#include "formation/control/control_diagnostics.h"
+#include "formation/environment/scan_pipeline.h"
+#include "formation/motion/motion_generator.h"
+
+namespace formation {
+
+/// The inputs of one control cycle of one robot.
+struct ControlInput {
+  /// Time of this cycle on the formation's common clock [s].
+  double now_s = 0.0;
+  /// The robot's own state (world frame), from its localisation.
+  RobotState own;
+  /// The robot's newest laser scan, or null when none has arrived yet.
+  const LaserScan* scan = nullptr;
+  /// team[k]: the last state received from robot k (its own stamp says how old it is), or
+  /// nullopt when nothing was received. Size = number of robots; the robot's own slot is
+  /// ignored (`own` is used).
+  std::vector<std::optional<RobotState>> team;
+  /// G_L (leader only): the goal force from the leader's attraction source, world [N].
+  Attraction attraction;
+};
+
+/// The result of one control cycle.
+struct ControlOutput {
+  VelocityCommand command;
+  ControlDiagnostics diagnostics;
+};
+
+/// One robot's control cycle (paper, sections III-V and Fig. 1). The same object runs in
+/// the harness and in the Player driver.
+///
+/// Follower: F_i = SD_i + D_i + E_i (eq. 5), E_i from the laser scan through the scan
+/// pipeline. Leader: F_L = G_L + SD_L (eq. 6). The total is saturated, rotated into the
+/// robot frame and handed to the motion generator, whose command is the output.
+///
+/// Safe behaviour (documented choice): when the robot's own state is not finite, when a
+/// follower has no scan younger than scan_timeout_s, or when a linked teammate's state is
+/// older than teammate_timeout_s (policy kBrake; under kDropLinks only when no linked
+/// teammate is fresh), the robot brakes to a stop at its acceleration limits and reports
+/// the reason. It resumes by itself once the data are fresh again. With
+/// AngleReference::kLeaderHeading a follower's torsional links also need the leader's
+/// state, so a stale leader counts as stale for them.
+class FormationController {
+ public:
+  /// `config` must come from the config loader (validated); `self` < robot count.
+  FormationController(const FormationConfig& config, RobotIndex self);
+
+  /// Runs one cycle. `out` is overwritten; its storage is reused across cycles.
+  void step(const ControlInput& input, ControlOutput* out);
+
+  RobotIndex self() const { return self_; }
+  bool is_leader() const { return self_ == config_.formation.leader; }
+  const MotionGenerator& motion_generator() const { return motion_; }
+
+ private:
+  bool is_fresh(const std::optional<RobotState>& state, double now_s) const;
+  void brake(SafeStopReason reason, ControlOutput* out);
+
+  FormationConfig config_;
+  RobotIndex self_;
+  ScanPipeline scan_pipeline_;
+  MotionGenerator motion_;
+  std::optional<double> last_cycle_s_;
+  std::vector<std::optional<LinkEndpoint>> endpoints_;
+};
+
+}  // namespace formation

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "formation/common/laser_scan.h"
+#include "formation/common/robot_state.h"
+
+namespace formation {
+
+/// What a leader attraction source reports each cycle.
+enum class AttractionStatus {
+  kNoGoal,       ///< no goal set: G_L = 0
+  kDriving,      ///< moving towards the goal
+  kGoalReached,  ///< within the goal tolerance: G_L = 0
+};
+
+/// G_L for one cycle, in world [N], and the source's status.
+struct Attraction {
+  Eigen::Vector2d force_world_N = Eigen::Vector2d::Zero();
+  AttractionStatus status = AttractionStatus::kNoGoal;
+  bool saturated = false;
+};
+
+/// The source of the leader's goal force G_L (paper, eq. 6). An interface so that the
+/// straight-line attraction and the planner-reactor of section III-B are interchangeable
+/// in the harness and the Player driver.
+class LeaderAttraction {
+ public:
+  virtual ~LeaderAttraction() = default;
+
+  /// Sets the goal position in world [m].
+  virtual void set_goal(const Eigen::Vector2d& goal_world_m) = 0;
+  /// Forgets the goal; the attraction becomes zero.
+  virtual void clear_goal() = 0;
+
+  /// G_L for the leader at `leader` (its own state, world) given its latest scan (may be
+  /// null when none has arrived) at time `now_s` [s].
+  virtual Attraction compute(const RobotState& leader, const LaserScan* scan, double now_s) = 0;
+};
+
+}  // namespace formation

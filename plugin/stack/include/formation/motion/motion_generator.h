@@ -1,0 +1,63 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "formation/common/velocity_command.h"
+#include "formation/motion/motion_model.h"
+
+namespace formation {
+
+/// What the motion generator did in one step.
+struct MotionStep {
+  /// The command to send to the robot: the state after limits, with the dead band applied.
+  VelocityCommand command;
+  /// The generator's state (v, w) after the step; it keeps integrating inside the dead
+  /// band, so a growing force eventually lifts the command out of it.
+  VelocityCommand state;
+  bool velocity_limited = false;
+  bool acceleration_limited = false;
+  bool in_deadband = false;
+};
+
+/// The motion generator of one robot (paper, section V): turns the total force into a
+/// feasible (v, w) command.
+///
+/// Its state x = (v, w) is the velocity reference it integrates; eq. 10 is linear with
+/// diagonal P, so for a force held constant over a step dt the exact solution is, per
+/// component, x(t+dt) = x_ss + (x(t) - x_ss) exp(-dt / tau) with x_ss and tau from
+/// MotionModelParameters. The step is exact for any dt, not an Euler approximation. The
+/// result is then limited in acceleration (change per step) and in velocity; the dead
+/// band applies only to the command sent.
+class MotionGenerator {
+ public:
+  MotionGenerator(const MotionModelParameters& model, const MotionLimits& limits);
+
+  /// Advances the state by `dt_s` [s] (> 0) under `force_robot_N`, the total force in the
+  /// robot frame (x forward, y left) [N].
+  MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s);
+
+  /// Decelerates the state towards rest at the acceleration limits over `dt_s` [s]: the
+  /// safe stop. The command reaches exactly zero once the state enters the dead band.
+  MotionStep brake(double dt_s);
+
+  /// Sets the state, for instance to the measured velocity when a robot is taken over.
+  void reset(const VelocityCommand& state = {});
+
+  const VelocityCommand& state() const { return state_; }
+
+  /// The unconstrained steady state under a constant force: (F_x r/(2b), F_y h r/(2 b d^2)).
+  VelocityCommand steady_state(const Eigen::Vector2d& force_robot_N) const;
+  /// m r / (2b) [s].
+  double linear_time_constant_s() const;
+  /// m r / (2 b k_i d^2) [s].
+  double angular_time_constant_s() const;
+
+ private:
+  MotionStep limit_and_emit(const VelocityCommand& target, double dt_s);
+
+  MotionModelParameters model_;
+  MotionLimits limits_;
+  VelocityCommand state_;
+};
+
+}  // namespace formation

@@ -1,0 +1,479 @@
+#include "formation/config/load_formation_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "formation/common/angle.h"
+
+namespace formation {
+namespace {
+
+// A range check: returns the problem ("must be > 0") or an empty string.
+using Check = std::function<std::string(double)>;
+
+Check positive() {
+  return [](double v) { return v > 0.0 ? "" : std::string("must be > 0"); };
+}
+Check non_negative() {
+  return [](double v) { return v >= 0.0 ? "" : std::string("must be >= 0"); };
+}
+Check between(double low, double high) {
+  return [low, high](double v) {
+    std::ostringstream problem;
+    problem << "must be in [" << low << ", " << high << "]";
+    return v >= low && v <= high ? std::string() : problem.str();
+  };
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  return "a map";
+}
+
+// Where errors point: the source name and, when known, the line of the node.
+class Context {
+ public:
+  explicit Context(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
+                         const std::string& problem) const {
+    std::string where = source_;
+    if (node.IsDefined() && node.Mark().line >= 0) {
+      where += ":" + std::to_string(node.Mark().line + 1);
+    }
+    throw ConfigError(where, key, problem);
+  }
+
+ private:
+  std::string source_;
+};
+
+std::string join_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+double read_real(const Context& ctx, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) ctx.fail(node, key, "expected a number, got " + describe(node));
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+    ctx.fail(node, key, "expected a finite number, got " + describe(node));
+  }
+  return value;
+}
+
+std::string read_string(const Context& ctx, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    ctx.fail(node, key, "expected a non-empty string, got " + describe(node));
+  }
+  return node.Scalar();
+}
+
+// Reads the keys of one YAML map and, at finish(), rejects any key it was not asked for,
+// so a misspelt option is an error instead of a silently ignored line.
+class MapReader {
+ public:
+  MapReader(const Context& ctx, const YAML::Node& node, std::string path)
+      : ctx_(ctx), node_(node), path_(std::move(path)) {
+    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+      ctx_.fail(node_, path_.empty() ? "<top level>" : path_, "expected a map, got " + describe(node_));
+    }
+  }
+
+  bool has(const std::string& key) const { return present() && lookup(key).IsDefined(); }
+
+  YAML::Node child(const std::string& key) {
+    used_.insert(key);
+    return present() ? lookup(key) : YAML::Node(YAML::NodeType::Undefined);
+  }
+
+  std::string key_path(const std::string& key) const { return join_path(path_, key); }
+
+  double real(const std::string& key, double fallback, const Check& check) {
+    const YAML::Node value = child(key);
+    if (!value.IsDefined()) return fallback;
+    const double number = read_real(ctx_, value, key_path(key));
+    const std::string problem = check(number);
+    if (!problem.empty()) ctx_.fail(value, key_path(key), problem + ", got " + value.Scalar());
+    return number;
+  }
+
+  double angle_deg(const std::string& key, double fallback_rad, const Check& check_deg) {
+    return deg_to_rad(real(key, rad_to_deg(fallback_rad), check_deg));
+  }
+
+  int integer(const std::string& key, int fallback, int low) {
+    const YAML::Node value = child(key);
+    if (!value.IsDefined()) return fallback;
+    int number = 0;
+    if (!value.IsScalar() || !YAML::convert<int>::decode(value, number)) {
+      ctx_.fail(value, key_path(key), "expected a whole number, got " + describe(value));
+    }
+    if (number < low) {
+      ctx_.fail(value, key_path(key),
+                "must be >= " + std::to_string(low) + ", got " + value.Scalar());
+    }
+    return number;
+  }
+
+  template <typename Enum>
+  Enum choice(const std::string& key, Enum fallback, const std::map<std::string, Enum>& names) {
+    const YAML::Node value = child(key);
+    if (!value.IsDefined()) return fallback;
+    const std::string name = read_string(ctx_, value, key_path(key));
+    const auto found = names.find(name);
+    if (found == names.end()) {
+      std::string allowed;
+      for (const auto& entry : names) allowed += (allowed.empty() ? "" : ", ") + entry.first;
+      ctx_.fail(value, key_path(key), "expected one of " + allowed + ", got '" + name + "'");
+    }
+    return found->second;
+  }
+
+  void finish() const {
+    if (!present()) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (used_.count(key) == 0) ctx_.fail(entry.first, key_path(key), "unknown key");
+    }
+  }
+
+ private:
+  bool present() const { return node_.IsDefined() && !node_.IsNull(); }
+  // Read through a const node: yaml-cpp's non-const operator[] may add the key.
+  YAML::Node lookup(const std::string& key) const {
+    const YAML::Node& node = node_;
+    return node[key];
+  }
+
+  const Context& ctx_;
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+Eigen::Vector2d read_point(const Context& ctx, const YAML::Node& node, const std::string& key) {
+  if (!node.IsSequence() || node.size() != 2) {
+    ctx.fail(node, key, "expected [x, y] in metres, got " + describe(node));
+  }
+  return {read_real(ctx, node[0], key + "[0]"), read_real(ctx, node[1], key + "[1]")};
+}
+
+// ---------------------------------------------------------------------------------------
+// The formation: robots, leader, shape, links.
+
+enum class LinkKinds { kLinear, kTorsional, kBoth };
+
+void add_link(const Context& ctx, const YAML::Node& where, const std::string& key,
+              FormationConfig* config, RobotIndex a, RobotIndex b, LinkKinds kinds,
+              std::optional<double> rest_distance_m, std::optional<double> rest_angle_rad) {
+  FormationSpec& spec = config->formation;
+  const std::vector<Eigen::Vector2d>& shape = config->shape_offsets_leader_m;
+  const auto pair = "'" + spec.robot_names[a] + "'-'" + spec.robot_names[b] + "'";
+  const auto same_pair = [&](RobotIndex x, RobotIndex y) {
+    return (x == a && y == b) || (x == b && y == a);
+  };
+  if (kinds != LinkKinds::kTorsional) {
+    for (const LinearLink& link : spec.linear_links) {
+      if (same_pair(link.a, link.b)) ctx.fail(where, key, "duplicate linear link " + pair);
+    }
+    if (!rest_distance_m) {
+      if (shape.empty()) {
+        ctx.fail(where, key, "linear link " + pair + " needs rest_distance_m (no shape given)");
+      }
+      rest_distance_m = rest_distance_from_shape(shape, a, b);
+    }
+    if (*rest_distance_m < 1e-3) {
+      std::ostringstream value;
+      value << *rest_distance_m;
+      ctx.fail(where, key, "rest distance of " + pair + " must be > 0, got " + value.str());
+    }
+    spec.linear_links.push_back({a, b, *rest_distance_m});
+  }
+  if (kinds != LinkKinds::kLinear) {
+    for (const TorsionalLink& link : spec.torsional_links) {
+      if (same_pair(link.a, link.b)) ctx.fail(where, key, "duplicate torsional link " + pair);
+    }
+    if (!rest_angle_rad) {
+      if (shape.empty()) {
+        ctx.fail(where, key, "torsional link " + pair + " needs rest_angle_deg (no shape given)");
+      }
+      rest_angle_rad = rest_angle_from_shape(shape, a, b);
+    }
+    spec.torsional_links.push_back({a, b, *rest_angle_rad});
+  }
+}
+
+RobotIndex read_robot_name(const Context& ctx, const FormationSpec& spec, const YAML::Node& node,
+                           const std::string& key) {
+  const std::string name = read_string(ctx, node, key);
+  const std::optional<RobotIndex> index = spec.find_robot(name);
+  if (!index) ctx.fail(node, key, "unknown robot '" + name + "'");
+  return *index;
+}
+
+void read_links(const Context& ctx, MapReader& formation, FormationConfig* config) {
+  const std::string key = formation.key_path("links");
+  const YAML::Node links = formation.child("links");
+  FormationSpec& spec = config->formation;
+  if (!links.IsDefined()) ctx.fail(links, key, "missing (a list of links, or 'complete')");
+  if (links.IsScalar()) {
+    if (links.Scalar() != "complete") {
+      ctx.fail(links, key, "expected a list of links or 'complete', got " + describe(links));
+    }
+    if (config->shape_offsets_leader_m.empty()) ctx.fail(links, key, "'complete' needs a shape");
+    for (RobotIndex a = 0; a < spec.robot_count(); ++a) {
+      for (RobotIndex b = a + 1; b < spec.robot_count(); ++b) {
+        add_link(ctx, links, key, config, a, b, LinkKinds::kBoth, std::nullopt, std::nullopt);
+      }
+    }
+    return;
+  }
+  if (!links.IsSequence() || links.size() == 0) {
+    ctx.fail(links, key, "expected a non-empty list of links, got " + describe(links));
+  }
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const std::string link_key = key + "[" + std::to_string(k) + "]";
+    MapReader link(ctx, links[k], link_key);
+    const YAML::Node robots = link.child("robots");
+    if (!robots.IsSequence() || robots.size() != 2) {
+      ctx.fail(robots.IsDefined() ? robots : links[k], link.key_path("robots"),
+               "expected two robot names, got " + describe(robots));
+    }
+    const RobotIndex a = read_robot_name(ctx, spec, robots[0], link.key_path("robots[0]"));
+    const RobotIndex b = read_robot_name(ctx, spec, robots[1], link.key_path("robots[1]"));
+    if (a == b) ctx.fail(robots, link.key_path("robots"), "a link needs two different robots");
+    const LinkKinds kinds = link.choice<LinkKinds>(
+        "kind", LinkKinds::kBoth,
+        {{"linear", LinkKinds::kLinear}, {"torsional", LinkKinds::kTorsional}, {"both", LinkKinds::kBoth}});
+    std::optional<double> rest_distance_m, rest_angle_rad;
+    if (link.has("rest_distance_m")) rest_distance_m = link.real("rest_distance_m", 0.0, positive());
+    if (link.has("rest_angle_deg")) {
+      rest_angle_rad = link.angle_deg("rest_angle_deg", 0.0, between(-360.0, 360.0));
+    }
+    link.finish();
+    add_link(ctx, links[k], link_key, config, a, b, kinds, rest_distance_m, rest_angle_rad);
+  }
+}
+
+// Every robot must reach the leader through links, or it has nothing to follow.
+void check_connected(const Context& ctx, const YAML::Node& where, const std::string& key,
+                     const FormationSpec& spec) {
+  std::vector<bool> reached(spec.robot_count(), false);
+  std::vector<RobotIndex> frontier{spec.leader};
+  reached[spec.leader] = true;
+  while (!frontier.empty()) {
+    const RobotIndex robot = frontier.back();
+    frontier.pop_back();
+    for (RobotIndex other = 0; other < spec.robot_count(); ++other) {
+      if (!reached[other] && spec.linked(robot, other)) {
+        reached[other] = true;
+        frontier.push_back(other);
+      }
+    }
+  }
+  for (RobotIndex robot = 0; robot < spec.robot_count(); ++robot) {
+    if (!reached[robot]) {
+      ctx.fail(where, key, "robot '" + spec.robot_names[robot] + "' is not linked to the leader");
+    }
+  }
+}
+
+void read_formation(const Context& ctx, const YAML::Node& node, FormationConfig* config) {
+  if (!node.IsDefined()) ctx.fail(node, "formation", "missing (robots, leader, links)");
+  MapReader formation(ctx, node, "formation");
+  FormationSpec& spec = config->formation;
+
+  const YAML::Node robots = formation.child("robots");
+  if (!robots.IsSequence() || robots.size() < 2) {
+    ctx.fail(robots.IsDefined() ? robots : node, "formation.robots",
+             "expected a list of at least two robot names, got " + describe(robots));
+  }
+  for (std::size_t k = 0; k < robots.size(); ++k) {
+    const std::string key = "formation.robots[" + std::to_string(k) + "]";
+    const std::string name = read_string(ctx, robots[k], key);
+    if (spec.find_robot(name)) ctx.fail(robots[k], key, "duplicate robot name '" + name + "'");
+    spec.robot_names.push_back(name);
+  }
+
+  const YAML::Node leader = formation.child("leader");
+  if (!leader.IsDefined()) ctx.fail(node, "formation.leader", "missing");
+  spec.leader = read_robot_name(ctx, spec, leader, "formation.leader");
+
+  spec.angle_reference = formation.choice<AngleReference>(
+      "angle_reference", AngleReference::kLeaderHeading,
+      {{"leader_heading", AngleReference::kLeaderHeading}, {"world", AngleReference::kWorld}});
+
+  if (formation.has("shape")) {
+    const YAML::Node shape_node = formation.child("shape");
+    MapReader shape(ctx, shape_node, "formation.shape");
+    config->shape_offsets_leader_m.assign(spec.robot_count(), Eigen::Vector2d::Zero());
+    for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
+      const std::string& name = spec.robot_names[k];
+      if (!shape.has(name)) ctx.fail(shape_node, shape.key_path(name), "missing offset of robot");
+      config->shape_offsets_leader_m[k] = read_point(ctx, shape.child(name), shape.key_path(name));
+    }
+    shape.finish();
+    if (config->shape_offsets_leader_m[spec.leader].norm() > 1e-9) {
+      const std::string key = shape.key_path(spec.robot_names[spec.leader]);
+      ctx.fail(shape_node[spec.robot_names[spec.leader]], key,
+               "the leader's offset in its own frame must be [0, 0]");
+    }
+  }
+
+  read_links(ctx, formation, config);
+  check_connected(ctx, formation.child("links"), "formation.links", spec);
+  formation.finish();
+}
+
+// ---------------------------------------------------------------------------------------
+// Option sections. The fallback of every key is the default of its struct.
+
+void read_gains(const Context& ctx, const YAML::Node& node, StructureGains* gains) {
+  MapReader r(ctx, node, "gains");
+  gains->spring_stiffness_N_per_m =
+      r.real("spring_stiffness_N_per_m", gains->spring_stiffness_N_per_m, non_negative());
+  gains->link_damping_Ns_per_m =
+      r.real("link_damping_Ns_per_m", gains->link_damping_Ns_per_m, non_negative());
+  gains->torsional_stiffness_Nm_per_rad = r.real(
+      "torsional_stiffness_Nm_per_rad", gains->torsional_stiffness_Nm_per_rad, non_negative());
+  gains->body_damping_Ns_per_m =
+      r.real("body_damping_Ns_per_m", gains->body_damping_Ns_per_m, non_negative());
+  gains->max_link_force_N = r.real("max_link_force_N", gains->max_link_force_N, positive());
+  r.finish();
+}
+
+void read_scan(const Context& ctx, const YAML::Node& node, ScanPipelineOptions* scan) {
+  MapReader r(ctx, node, "scan");
+  scan->security_distance_m = r.real("security_distance_m", scan->security_distance_m, positive());
+
+  MapReader f(ctx, r.child("outlier_filter"), "scan.outlier_filter");
+  OutlierFilterOptions& filter = scan->outlier_filter;
+  filter.kind = f.choice<OutlierFilterKind>("kind", filter.kind,
+                                            {{"none", OutlierFilterKind::kNone},
+                                             {"radius", OutlierFilterKind::kRadius},
+                                             {"statistical", OutlierFilterKind::kStatistical}});
+  filter.radius_m = f.real("radius_m", filter.radius_m, positive());
+  filter.min_neighbors = f.integer("min_neighbors", filter.min_neighbors, 1);
+  filter.mean_k = f.integer("mean_k", filter.mean_k, 1);
+  filter.stddev_multiplier = f.real("stddev_multiplier", filter.stddev_multiplier, positive());
+  f.finish();
+
+  MapReader s(ctx, r.child("segmentation"), "scan.segmentation");
+  SplitAndMergeOptions& seg = scan->segmentation;
+  seg.split_distance_m = s.real("split_distance_m", seg.split_distance_m, positive());
+  seg.max_point_gap_m = s.real("max_point_gap_m", seg.max_point_gap_m, positive());
+  seg.min_points = s.integer("min_points", seg.min_points, 2);
+  seg.merge_max_angle_rad =
+      s.angle_deg("merge_max_angle_deg", seg.merge_max_angle_rad, between(0.0, 90.0));
+  seg.merge_max_distance_m = s.real("merge_max_distance_m", seg.merge_max_distance_m, positive());
+  s.finish();
+  r.finish();
+}
+
+void read_environment(const Context& ctx, const YAML::Node& node, EnvironmentForceOptions* env) {
+  MapReader r(ctx, node, "environment");
+  env->repulsion_gain_Nm2 = r.real("repulsion_gain_Nm2", env->repulsion_gain_Nm2, non_negative());
+  env->corridor_angle_threshold_rad = r.angle_deg(
+      "corridor_angle_threshold_deg", env->corridor_angle_threshold_rad, between(0.0, 90.0));
+  env->influence_zone_margin_m =
+      r.real("influence_zone_margin_m", env->influence_zone_margin_m, non_negative());
+  env->max_segment_force_N = r.real("max_segment_force_N", env->max_segment_force_N, positive());
+  env->max_environment_force_N =
+      r.real("max_environment_force_N", env->max_environment_force_N, positive());
+  r.finish();
+}
+
+void read_motion_model(const Context& ctx, const YAML::Node& node, MotionModelParameters* m) {
+  MapReader r(ctx, node, "motion_model");
+  m->mass_kg = r.real("mass_kg", m->mass_kg, positive());
+  m->wheel_radius_m = r.real("wheel_radius_m", m->wheel_radius_m, positive());
+  m->half_track_m = r.real("half_track_m", m->half_track_m, positive());
+  m->moment_arm_m = r.real("moment_arm_m", m->moment_arm_m, positive());
+  m->viscous_friction_Ns = r.real("viscous_friction_Ns", m->viscous_friction_Ns, positive());
+  m->inertial_coefficient_per_m2 =
+      r.real("inertial_coefficient_per_m2", m->inertial_coefficient_per_m2, positive());
+  r.finish();
+}
+
+void read_motion_limits(const Context& ctx, const YAML::Node& node, MotionLimits* l) {
+  MapReader r(ctx, node, "motion_limits");
+  l->max_forward_mps = r.real("max_forward_mps", l->max_forward_mps, positive());
+  l->max_reverse_mps = r.real("max_reverse_mps", l->max_reverse_mps, non_negative());
+  l->max_angular_radps = r.angle_deg("max_angular_deg_per_s", l->max_angular_radps, positive());
+  l->max_linear_accel_mps2 = r.real("max_linear_accel_mps2", l->max_linear_accel_mps2, positive());
+  l->max_angular_accel_radps2 =
+      r.angle_deg("max_angular_accel_deg_per_s2", l->max_angular_accel_radps2, positive());
+  l->deadband_linear_mps = r.real("deadband_linear_mps", l->deadband_linear_mps, non_negative());
+  l->deadband_angular_radps =
+      r.angle_deg("deadband_angular_deg_per_s", l->deadband_angular_radps, non_negative());
+  r.finish();
+  if (l->deadband_linear_mps >= l->max_forward_mps) {
+    ctx.fail(node["deadband_linear_mps"], "motion_limits.deadband_linear_mps",
+             "must be below max_forward_mps, or the robot can never move");
+  }
+}
+
+void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptions* c) {
+  MapReader r(ctx, node, "controller");
+  c->control_period_s = r.real("control_period_s", c->control_period_s, positive());
+  c->teammate_timeout_s = r.real("teammate_timeout_s", c->teammate_timeout_s, positive());
+  c->scan_timeout_s = r.real("scan_timeout_s", c->scan_timeout_s, positive());
+  c->stale_teammate_policy = r.choice<StaleTeammatePolicy>(
+      "stale_teammate_policy", c->stale_teammate_policy,
+      {{"brake", StaleTeammatePolicy::kBrake}, {"drop_links", StaleTeammatePolicy::kDropLinks}});
+  c->max_total_force_N = r.real("max_total_force_N", c->max_total_force_N, positive());
+  r.finish();
+}
+
+void read_attraction(const Context& ctx, const YAML::Node& node, StraightLineAttractionOptions* a) {
+  MapReader r(ctx, node, "attraction");
+  a->gain_N_per_m = r.real("gain_N_per_m", a->gain_N_per_m, positive());
+  a->max_force_N = r.real("max_force_N", a->max_force_N, positive());
+  a->goal_tolerance_m = r.real("goal_tolerance_m", a->goal_tolerance_m, positive());
+  r.finish();
+}
+
+}  // namespace
+
+FormationConfig parse_formation_config(const std::string& yaml_text, const std::string& source_name) {
+  const Context ctx(source_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(source_name + ":" + std::to_string(error.mark.line + 1), "<yaml>",
+                      "not valid YAML: " + error.msg);
+  }
+  if (!root.IsMap()) ctx.fail(root, "<top level>", "expected a map, got " + describe(root));
+
+  FormationConfig config;
+  MapReader top(ctx, root, "");
+  read_formation(ctx, top.child("formation"), &config);
+  read_gains(ctx, top.child("gains"), &config.gains);
+  read_scan(ctx, top.child("scan"), &config.scan);
+  read_environment(ctx, top.child("environment"), &config.environment);
+  read_motion_model(ctx, top.child("motion_model"), &config.motion_model);
+  read_motion_limits(ctx, top.child("motion_limits"), &config.motion_limits);
+  read_controller(ctx, top.child("controller"), &config.controller);
+  read_attraction(ctx, top.child("attraction"), &config.attraction);
+  top.finish();
+  return config;
+}
+
+FormationConfig load_formation_config(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ConfigError(path, "<file>", "cannot be read");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_formation_config(text.str(), path);
+}
+
+}  // namespace formation

@@ -1,0 +1,150 @@
+#include "formation/control/formation_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "formation/common/saturation.h"
+
+namespace formation {
+
+FormationController::FormationController(const FormationConfig& config, RobotIndex self)
+    : config_(config),
+      self_(self),
+      scan_pipeline_(config.scan),
+      motion_(config.motion_model, config.motion_limits),
+      endpoints_(config.formation.robot_count()) {}
+
+bool FormationController::is_fresh(const std::optional<RobotState>& state, double now_s) const {
+  if (!state || !state->is_finite()) return false;
+  // A stamp from the future beyond the timeout means the clocks disagree: as unusable as
+  // an old one.
+  return std::abs(now_s - state->stamp_s) <= config_.controller.teammate_timeout_s;
+}
+
+void FormationController::brake(SafeStopReason reason, ControlOutput* out) {
+  out->diagnostics.safe_stop = reason;
+  out->diagnostics.motion = motion_.brake(out->diagnostics.dt_s);
+  out->command = out->diagnostics.motion.command;
+}
+
+void FormationController::step(const ControlInput& input, ControlOutput* out) {
+  ControlDiagnostics& diag = out->diagnostics;
+  const FormationSpec& spec = config_.formation;
+  if (input.team.size() != spec.robot_count()) {
+    throw std::invalid_argument("ControlInput::team must hold one slot per robot of the formation");
+  }
+  const ControllerOptions& options = config_.controller;
+
+  const double period_s = options.control_period_s;
+  double dt_s = last_cycle_s_ ? input.now_s - *last_cycle_s_ : period_s;
+  // A repeated or backwards time stamp still advances by a nominal period; a long pause
+  // is not integrated as one huge step.
+  if (!(dt_s > 0.0)) dt_s = period_s;
+  dt_s = std::min(dt_s, 3.0 * period_s);
+  last_cycle_s_ = input.now_s;
+
+  diag.dt_s = dt_s;
+  diag.is_leader = is_leader();
+  diag.safe_stop = SafeStopReason::kNone;
+  diag.stale_teammates.clear();
+  diag.structure.total_world_N.setZero();
+  diag.structure.links.clear();
+  diag.damping_world_N.setZero();
+  diag.environment_world_N.setZero();
+  diag.environment.clear();
+  diag.attraction = Attraction{};
+  diag.total_world_N.setZero();
+  diag.total_robot_N.setZero();
+  diag.total_saturated = false;
+
+  if (!input.own.is_finite() || !std::isfinite(input.now_s)) {
+    brake(SafeStopReason::kOwnStateInvalid, out);
+    return;
+  }
+  const Pose2& T_world_robot = input.own.T_world_robot;
+
+  // Teammates: which linked ones are fresh. With the leader-heading reference, a
+  // follower's torsional links also depend on the leader's state.
+  const bool torsion_needs_leader =
+      spec.angle_reference == AngleReference::kLeaderHeading && !is_leader();
+  const bool leader_fresh = is_leader() || is_fresh(input.team[spec.leader], input.now_s);
+  bool any_linked_fresh = false;
+  for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
+    endpoints_[k].reset();
+    if (k == self_) continue;
+    if (!spec.linked(self_, k)) continue;
+    if (is_fresh(input.team[k], input.now_s)) {
+      const RobotState& mate = *input.team[k];
+      endpoints_[k] = LinkEndpoint{mate.T_world_robot.translation_m, mate.velocity_world_mps()};
+      any_linked_fresh = true;
+    } else {
+      diag.stale_teammates.push_back(k);
+    }
+  }
+  if (torsion_needs_leader && !leader_fresh && !spec.linked(self_, spec.leader)) {
+    diag.stale_teammates.push_back(spec.leader);
+  }
+  if (!diag.stale_teammates.empty() && options.stale_teammate_policy == StaleTeammatePolicy::kBrake) {
+    brake(SafeStopReason::kTeammateStale, out);
+    return;
+  }
+  if (!any_linked_fresh) {
+    brake(SafeStopReason::kNoFreshLink, out);
+    return;
+  }
+  endpoints_[self_] = LinkEndpoint{T_world_robot.translation_m, input.own.velocity_world_mps()};
+
+  // SD_i (eq. 1). Under kDropLinks with a stale leader the torsional links have no
+  // reference direction and are dropped with the leader's links.
+  std::optional<double> reference_heading_rad;
+  if (spec.angle_reference == AngleReference::kWorld) {
+    reference_heading_rad = 0.0;
+  } else if (is_leader()) {
+    reference_heading_rad = T_world_robot.heading_rad;
+  } else if (leader_fresh) {
+    reference_heading_rad = input.team[spec.leader]->T_world_robot.heading_rad;
+  }
+  compute_structure_force(spec, config_.gains, self_, endpoints_, reference_heading_rad,
+                          &diag.structure);
+
+  Eigen::Vector2d total_world_N = diag.structure.total_world_N;
+  if (is_leader()) {
+    // F_L = G_L + SD_L (eq. 6).
+    diag.attraction = input.attraction;
+    total_world_N += input.attraction.force_world_N;
+  } else {
+    // F_i = SD_i + D_i + E_i (eq. 5). Without recent obstacle data a follower must not move.
+    if (input.scan == nullptr) {
+      brake(SafeStopReason::kNoScan, out);
+      return;
+    }
+    if (std::abs(input.now_s - input.scan->stamp_s) > options.scan_timeout_s ||
+        !std::isfinite(input.scan->stamp_s)) {
+      brake(SafeStopReason::kScanStale, out);
+      return;
+    }
+    diag.damping_world_N = body_damping_force_world(input.own.velocity_world_mps(), config_.gains);
+
+    scan_pipeline_.process(*input.scan, &diag.scan);
+    std::optional<LeaderView> leader_view;
+    if (leader_fresh) {
+      const Pose2& T_world_leader = input.team[spec.leader]->T_world_robot;
+      leader_view = LeaderView{T_world_robot.inverse_transform_point(T_world_leader.translation_m),
+                               T_world_leader.heading_rad - T_world_robot.heading_rad};
+    }
+    compute_environment_force(diag.scan.segments_robot, leader_view, config_.environment,
+                              &diag.environment);
+    diag.environment_world_N = T_world_robot.rotate_to_parent(diag.environment.total_robot_N);
+    total_world_N += diag.damping_world_N + diag.environment_world_N;
+  }
+
+  const SaturatedVector total = saturate_norm(total_world_N, options.max_total_force_N);
+  diag.total_world_N = total.value;
+  diag.total_saturated = total.saturated;
+  diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
+  diag.motion = motion_.advance(diag.total_robot_N, dt_s);
+  out->command = diag.motion.command;
+}
+
+}  // namespace formation

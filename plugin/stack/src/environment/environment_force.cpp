@@ -1,0 +1,86 @@
+#include "formation/environment/environment_force.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formation/common/saturation.h"
+
+namespace formation {
+namespace {
+
+// Below this distance the robot centre is taken to be on the segment's line [m].
+constexpr double kOnLine_m = 1e-6;
+
+}  // namespace
+
+bool in_influence_zone(const LineSegment& segment_robot, double margin_m) {
+  const Eigen::Vector2d along = segment_robot.end_m - segment_robot.start_m;
+  const double length_m = along.norm();
+  if (length_m < 1e-12) return false;
+  // Position of the robot centre's projection along the segment, from start [m].
+  const double t_m = (Eigen::Vector2d::Zero() - segment_robot.start_m).dot(along) / length_m;
+  return t_m >= -margin_m && t_m <= length_m + margin_m;
+}
+
+void compute_environment_force(const std::vector<LineSegment>& segments_robot,
+                               const std::optional<LeaderView>& leader,
+                               const EnvironmentForceOptions& options, EnvironmentForce* out) {
+  out->clear();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const LineSegment& segment : segments_robot) {
+    if (segment.length_m() < 1e-12 || !in_influence_zone(segment, options.influence_zone_margin_m)) {
+      ++out->outside_influence_zone;
+      continue;
+    }
+    SegmentForce force;
+    force.segment_robot = segment;
+    const Eigen::Vector2d ut_line = segment.direction();
+    // Foot of the perpendicular from the robot centre (the origin) to the line.
+    const Eigen::Vector2d foot = segment.start_m - segment.start_m.dot(ut_line) * ut_line;
+    force.distance_m = foot.norm();
+
+    Eigen::Vector2d un;
+    double magnitude_N;
+    if (force.distance_m > kOnLine_m) {
+      un = -foot / force.distance_m;
+      magnitude_N = options.repulsion_gain_Nm2 / (force.distance_m * force.distance_m);
+    } else {
+      // The robot centre is on the line: the laser saw the segment, so the free side is
+      // the side of the sensor, taken here as the side the segment's normal n = rot90(ut)
+      // would face for a scan taken counter-clockwise (start to end). Bounded maximum.
+      un = Eigen::Vector2d(-ut_line.y(), ut_line.x());
+      magnitude_N = options.max_segment_force_N;
+    }
+    force.repulsive_robot_N = magnitude_N * un;
+
+    if (leader) {
+      // Corridor exception: angle between the segment's line and the leader's heading.
+      const Eigen::Vector2d leader_heading(std::cos(leader->heading_robot_rad),
+                                           std::sin(leader->heading_robot_rad));
+      const double line_angle_rad = std::acos(std::min(1.0, std::abs(ut_line.dot(leader_heading))));
+      force.corridor_exception = line_angle_rad < options.corridor_angle_threshold_rad;
+      const double projection = leader->p_robot_m.dot(ut_line);
+      if (!force.corridor_exception && projection != 0.0) {
+        force.tangential_robot_N = magnitude_N * (projection > 0.0 ? ut_line : Eigen::Vector2d(-ut_line));
+      }
+    }
+
+    const SaturatedVector bounded =
+        saturate_norm(force.repulsive_robot_N + force.tangential_robot_N, options.max_segment_force_N);
+    if (bounded.saturated) {
+      // Scale both components alike so the reported parts still add up to the applied force.
+      const double scale = bounded.value.norm() /
+                           (force.repulsive_robot_N + force.tangential_robot_N).norm();
+      force.repulsive_robot_N *= scale;
+      force.tangential_robot_N *= scale;
+      force.saturated = true;
+    }
+    sum += bounded.value;
+    out->influential.push_back(force);
+  }
+  const SaturatedVector total = saturate_norm(sum, options.max_environment_force_N);
+  out->total_robot_N = total.value;
+  out->saturated = total.saturated;
+}
+
+}  // namespace formation
