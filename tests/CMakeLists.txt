@@ -1,0 +1,30 @@
+if(FORMATION_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  # One executable per area, so a change rebuilds and reruns little.
+  function(formation_test name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE harness_sim GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  formation_test(structure_test
+    unit/structure/spring_damper_test.cpp
+    unit/structure/overdamped_link_test.cpp)
+  formation_test(motion_test unit/motion/motion_generator_test.cpp)
+  formation_test(environment_test
+    unit/environment/scan_points_test.cpp
+    unit/environment/outlier_filter_test.cpp
+    unit/environment/split_and_merge_test.cpp
+    unit/environment/environment_force_test.cpp)
+  formation_test(control_test unit/control/formation_controller_test.cpp)
+  formation_test(config_test unit/config/load_formation_config_test.cpp)
+  formation_test(closed_loop_test integration/closed_loop_test.cpp)
+endif()
+
+if(FORMATION_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

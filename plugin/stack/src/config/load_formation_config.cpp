@@ -63,9 +63,10 @@ std::string join_path(const std::string& path, const std::string& key) {
 double read_real(const Context& ctx, const YAML::Node& node, const std::string& key) {
   if (!node.IsScalar()) ctx.fail(node, key, "expected a number, got " + describe(node));
   double value = 0.0;
-  if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
-    ctx.fail(node, key, "expected a finite number, got " + describe(node));
+  if (!YAML::convert<double>::decode(node, value)) {
+    ctx.fail(node, key, "expected a number, got " + describe(node));
   }
+  if (!std::isfinite(value)) ctx.fail(node, key, "expected a finite number, got " + describe(node));
   return value;
 }
 

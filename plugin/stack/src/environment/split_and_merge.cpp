@@ -117,9 +117,15 @@ std::vector<LineSegment> split_and_merge(const std::vector<Eigen::Vector2d>& poi
       const IndexRange& previous = merged.back();
       const LineFit a = fit_line(points_m, previous.first, previous.last);
       const LineFit b = fit_line(points_m, piece.first, piece.last);
-      if (angle_between_lines(a.direction, b.direction) < options.merge_max_angle_rad &&
-          fit_line(points_m, previous.first, piece.last).max_residual_m <
-              options.merge_max_distance_m) {
+      // A piece too short to be kept has no reliable direction (a noisy end point split
+      // off a wall): for it the union's residual alone decides.
+      const auto too_short = [&](const IndexRange& r) {
+        return r.last - r.first + 1 < static_cast<std::size_t>(options.min_points);
+      };
+      const bool parallel = too_short(previous) || too_short(piece) ||
+                            angle_between_lines(a.direction, b.direction) < options.merge_max_angle_rad;
+      if (parallel && fit_line(points_m, previous.first, piece.last).max_residual_m <
+                          options.merge_max_distance_m) {
         merged.back().last = piece.last;
         continue;
       }

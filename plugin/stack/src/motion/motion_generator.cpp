@@ -6,9 +6,12 @@
 namespace formation {
 namespace {
 
-// Moves `from` towards `to` by at most `max_step`; reports whether the bound was hit.
+// Moves `from` towards `to` by at most `max_step`; reports whether the bound was hit. A
+// step within rounding of the bound lands on `to`, so braking from 0.6 m/s at 0.05 m/s per
+// step takes 12 steps, not 12 and a 1e-17 m/s remainder.
 double rate_limit(double from, double to, double max_step, bool* limited) {
   const double step = to - from;
+  if (std::abs(step) <= max_step * (1.0 + 1e-9)) return to;
   if (step > max_step) {
     *limited = true;
     return from + max_step;

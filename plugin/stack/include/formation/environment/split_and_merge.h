@@ -20,7 +20,8 @@ struct SplitAndMergeOptions {
   /// Segments fitted to fewer points are discarded, >= 2.
   int min_points = 4;
   /// Merge collinearity: neighbouring segments are merged when their directions differ by
-  /// less than this [rad] ...
+  /// less than this [rad] (not asked of a piece shorter than min_points, whose direction
+  /// noise decides) ...
   double merge_max_angle_rad = 0.087;  // 5 degrees
   /// ... and the line fitted to their union leaves no point farther than this [m].
   double merge_max_distance_m = 0.05;

@@ -1,0 +1,216 @@
+// The formation config loader: defaults, derived rest values, and every rejected case,
+// each with an error that names the source, the key and the value.
+#include "formation/config/load_formation_config.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "formation/common/angle.h"
+
+namespace formation {
+namespace {
+
+const char* const kMinimal = R"(
+formation:
+  robots: [a, b, c]
+  leader: a
+  shape: {a: [0, 0], b: [-1, 1], c: [-1, -1]}
+  links:
+    - {robots: [a, b]}
+    - {robots: [a, c], kind: linear}
+    - {robots: [b, c], kind: torsional}
+)";
+
+// Expects parsing `yaml` to fail with a message that contains every one of `parts`.
+void expect_rejected(const std::string& yaml, const std::vector<std::string>& parts) {
+  try {
+    parse_formation_config(yaml, "team.yaml");
+    FAIL() << "accepted:\n" << yaml;
+  } catch (const ConfigError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("team.yaml", 0), 0u) << message;
+    for (const std::string& part : parts) {
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    }
+  }
+}
+
+std::string with(const std::string& extra) { return std::string(kMinimal) + extra; }
+
+TEST(LoadFormationConfig, MinimalConfigTakesEveryDefault) {
+  const FormationConfig config = parse_formation_config(kMinimal, "team.yaml");
+  EXPECT_EQ(config.formation.robot_names, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(config.formation.leader, 0u);
+  EXPECT_EQ(config.formation.angle_reference, AngleReference::kLeaderHeading);
+  ASSERT_EQ(config.formation.linear_links.size(), 2u);
+  ASSERT_EQ(config.formation.torsional_links.size(), 2u);
+  EXPECT_NEAR(config.formation.linear_links[0].rest_distance_m, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(config.formation.torsional_links[0].rest_angle_rad, deg_to_rad(135.0), 1e-12);
+  EXPECT_NEAR(config.formation.torsional_links[1].rest_angle_rad, deg_to_rad(-90.0), 1e-12);
+  const FormationConfig defaults;
+  EXPECT_EQ(config.gains.spring_stiffness_N_per_m, defaults.gains.spring_stiffness_N_per_m);
+  EXPECT_EQ(config.scan.security_distance_m, defaults.scan.security_distance_m);
+  EXPECT_EQ(config.motion_limits.max_forward_mps, defaults.motion_limits.max_forward_mps);
+  EXPECT_EQ(config.controller.stale_teammate_policy, StaleTeammatePolicy::kBrake);
+}
+
+TEST(LoadFormationConfig, BundledTriangleLoads) {
+  const FormationConfig config =
+      load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
+  EXPECT_EQ(config.formation.robot_count(), 3u);
+  EXPECT_EQ(config.shape_offsets_leader_m.size(), 3u);
+}
+
+TEST(LoadFormationConfig, ValuesAreReadInTheirUnitsAndAnglesConvertedFromDegrees) {
+  const FormationConfig config = parse_formation_config(with(R"(
+gains: {spring_stiffness_N_per_m: 12.5}
+environment: {corridor_angle_threshold_deg: 30}
+motion_limits: {max_angular_deg_per_s: 90}
+controller: {stale_teammate_policy: drop_links, control_period_s: 0.3}
+scan: {outlier_filter: {kind: statistical, mean_k: 5}}
+)"), "team.yaml");
+  EXPECT_EQ(config.gains.spring_stiffness_N_per_m, 12.5);
+  EXPECT_NEAR(config.environment.corridor_angle_threshold_rad, M_PI / 6.0, 1e-12);
+  EXPECT_NEAR(config.motion_limits.max_angular_radps, M_PI / 2.0, 1e-12);
+  EXPECT_EQ(config.controller.stale_teammate_policy, StaleTeammatePolicy::kDropLinks);
+  EXPECT_EQ(config.controller.control_period_s, 0.3);
+  EXPECT_EQ(config.scan.outlier_filter.kind, OutlierFilterKind::kStatistical);
+  EXPECT_EQ(config.scan.outlier_filter.mean_k, 5);
+}
+
+TEST(LoadFormationConfig, ExplicitRestValuesWithoutAShape) {
+  const FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [a, b]
+  leader: a
+  links: [{robots: [a, b], rest_distance_m: 2.5, rest_angle_deg: 180}]
+)", "team.yaml");
+  EXPECT_EQ(config.formation.linear_links[0].rest_distance_m, 2.5);
+  EXPECT_NEAR(config.formation.torsional_links[0].rest_angle_rad, M_PI, 1e-12);
+  EXPECT_TRUE(config.shape_offsets_leader_m.empty());
+}
+
+TEST(LoadFormationConfig, CompleteLinksEveryPairBothWays) {
+  const FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [a, b, c, d]
+  leader: b
+  shape: {a: [-1, 0], b: [0, 0], c: [-1, 1], d: [-2, 0]}
+  links: complete
+)", "team.yaml");
+  EXPECT_EQ(config.formation.leader, 1u);
+  EXPECT_EQ(config.formation.linear_links.size(), 6u);
+  EXPECT_EQ(config.formation.torsional_links.size(), 6u);
+}
+
+TEST(LoadFormationConfigRejects, UnreadableFile) {
+  try {
+    load_formation_config("/nonexistent/team.yaml");
+    FAIL();
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/team.yaml"), std::string::npos);
+  }
+}
+
+TEST(LoadFormationConfigRejects, InvalidYaml) { expect_rejected("formation: [a, b", {"not valid YAML"}); }
+
+TEST(LoadFormationConfigRejects, MissingFormation) {
+  expect_rejected("gains: {spring_stiffness_N_per_m: 3}\n", {"formation", "missing"});
+}
+
+TEST(LoadFormationConfigRejects, WrongType) {
+  expect_rejected(with("gains: {spring_stiffness_N_per_m: stiff}\n"),
+                  {"team.yaml:10", "gains.spring_stiffness_N_per_m", "expected a number", "'stiff'"});
+  expect_rejected(with("gains: [1, 2]\n"), {"gains", "expected a map"});
+  expect_rejected(with("scan: {segmentation: {min_points: 2.5}}\n"),
+                  {"scan.segmentation.min_points", "whole number", "'2.5'"});
+}
+
+TEST(LoadFormationConfigRejects, NegativeGain) {
+  expect_rejected(with("gains: {spring_stiffness_N_per_m: -3}\n"),
+                  {"gains.spring_stiffness_N_per_m", "must be >= 0", "-3"});
+  expect_rejected(with("gains: {torsional_stiffness_Nm_per_rad: -0.1}\n"),
+                  {"gains.torsional_stiffness_Nm_per_rad", "-0.1"});
+  expect_rejected(with("environment: {repulsion_gain_Nm2: -1}\n"), {"environment.repulsion_gain_Nm2", "-1"});
+}
+
+TEST(LoadFormationConfigRejects, OutOfRangeValues) {
+  expect_rejected(with("scan: {security_distance_m: 0}\n"), {"scan.security_distance_m", "must be > 0"});
+  expect_rejected(with("controller: {control_period_s: -0.1}\n"), {"controller.control_period_s"});
+  expect_rejected(with("environment: {corridor_angle_threshold_deg: 120}\n"),
+                  {"environment.corridor_angle_threshold_deg", "[0, 90]", "120"});
+  expect_rejected(with("motion_limits: {deadband_linear_mps: 0.8}\n"),
+                  {"motion_limits.deadband_linear_mps", "never move"});
+  expect_rejected(with("gains: {spring_stiffness_N_per_m: .nan}\n"), {"finite number"});
+}
+
+TEST(LoadFormationConfigRejects, UnknownKeys) {
+  expect_rejected(with("gains: {spring_stifness_N_per_m: 3}\n"), {"gains.spring_stifness_N_per_m", "unknown key"});
+  expect_rejected(with("controler: {}\n"), {"controler", "unknown key"});
+}
+
+TEST(LoadFormationConfigRejects, UnknownChoice) {
+  expect_rejected(with("controller: {stale_teammate_policy: panic}\n"),
+                  {"controller.stale_teammate_policy", "brake, drop_links", "'panic'"});
+}
+
+TEST(LoadFormationConfigRejects, UnknownRobotInALink) {
+  expect_rejected(R"(
+formation:
+  robots: [a, b]
+  leader: a
+  shape: {a: [0, 0], b: [-1, 0]}
+  links: [{robots: [a, zed]}]
+)", {"team.yaml:6", "formation.links[0].robots[1]", "unknown robot 'zed'"});
+}
+
+TEST(LoadFormationConfigRejects, UnknownLeader) {
+  expect_rejected(R"(
+formation:
+  robots: [a, b]
+  leader: boss
+  shape: {a: [0, 0], b: [-1, 0]}
+  links: [{robots: [a, b]}]
+)", {"formation.leader", "unknown robot 'boss'"});
+}
+
+TEST(LoadFormationConfigRejects, BadRobotLists) {
+  expect_rejected("formation: {robots: [a], leader: a, links: complete}\n",
+                  {"formation.robots", "at least two"});
+  expect_rejected("formation: {robots: [a, a], leader: a, links: complete}\n",
+                  {"formation.robots[1]", "duplicate robot name 'a'"});
+}
+
+TEST(LoadFormationConfigRejects, BadLinks) {
+  const std::string head = "formation:\n  robots: [a, b, c]\n  leader: a\n  shape: {a: [0, 0], b: [-1, 1], c: [-1, -1]}\n";
+  expect_rejected(head + "  links: [{robots: [a, a]}]\n", {"formation.links[0].robots", "two different"});
+  expect_rejected(head + "  links: [{robots: [a, b]}, {robots: [b, a], kind: linear}, {robots: [a, c]}]\n",
+                  {"formation.links[1]", "duplicate linear link"});
+  expect_rejected(head + "  links: [{robots: [a, b], kind: spring}, {robots: [a, c]}]\n",
+                  {"formation.links[0].kind", "'spring'"});
+  expect_rejected(head + "  links: [{robots: [a, b]}]\n", {"formation.links", "robot 'c' is not linked to the leader"});
+  expect_rejected(head + "  links: []\n", {"formation.links", "non-empty"});
+  expect_rejected(head + "  links: [{robots: [a, b], rest_distance_m: -2}, {robots: [a, c]}]\n",
+                  {"formation.links[0].rest_distance_m", "must be > 0", "-2"});
+}
+
+TEST(LoadFormationConfigRejects, RestValuesWithoutAShape) {
+  expect_rejected("formation: {robots: [a, b], leader: a, links: [{robots: [a, b], kind: linear}]}\n",
+                  {"formation.links[0]", "needs rest_distance_m"});
+  expect_rejected("formation: {robots: [a, b], leader: a, links: [{robots: [a, b], kind: torsional}]}\n",
+                  {"formation.links[0]", "needs rest_angle_deg"});
+  expect_rejected("formation: {robots: [a, b], leader: a, links: complete}\n", {"'complete' needs a shape"});
+}
+
+TEST(LoadFormationConfigRejects, BadShapes) {
+  const std::string head = "formation:\n  robots: [a, b]\n  leader: a\n  links: complete\n";
+  expect_rejected(head + "  shape: {a: [0, 0]}\n", {"formation.shape.b", "missing"});
+  expect_rejected(head + "  shape: {a: [0, 0], b: [1]}\n", {"formation.shape.b", "[x, y]"});
+  expect_rejected(head + "  shape: {a: [1, 0], b: [0, 0]}\n", {"formation.shape.a", "[0, 0]"});
+  expect_rejected(head + "  shape: {a: [0, 0], b: [0, 0]}\n", {"rest distance", "must be > 0"});
+  expect_rejected(head + "  shape: {a: [0, 0], b: [1, 0], z: [2, 2]}\n", {"formation.shape.z", "unknown key"});
+}
+
+}  // namespace
+}  // namespace formation

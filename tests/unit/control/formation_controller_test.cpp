@@ -1,0 +1,256 @@
+// One control cycle: the force composition of eq. 5 and 6, and the safe behaviour.
+#include "formation/control/formation_controller.h"
+
+#include <functional>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "formation/config/load_formation_config.h"
+#include "harness/sim/segment_world.h"
+
+namespace formation {
+namespace {
+
+FormationConfig triangle_config() {
+  return load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
+}
+
+// The team at its rest shape around a leader at T_world_leader, all stamped `now_s`.
+std::vector<std::optional<RobotState>> team_at_rest(const FormationConfig& config,
+                                                    const Pose2& T_world_leader, double now_s) {
+  std::vector<std::optional<RobotState>> team;
+  for (const Eigen::Vector2d& offset : config.shape_offsets_leader_m) {
+    RobotState state;
+    state.T_world_robot = Pose2{T_world_leader.transform_point(offset), T_world_leader.heading_rad};
+    state.stamp_s = now_s;
+    team.push_back(state);
+  }
+  return team;
+}
+
+LaserScan empty_scan(double stamp_s) {
+  return harness::SegmentWorld({}).scan(Pose2{}, harness::LaserSpec{}, stamp_s);
+}
+
+ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotState>>& team,
+                       const LaserScan* scan, double now_s) {
+  ControlInput input;
+  input.now_s = now_s;
+  input.own = *team[self];
+  input.scan = scan;
+  input.team = team;
+  return input;
+}
+
+TEST(FormationController, FollowerAtRestShapeInFreeSpaceFeelsNoForceAndStays) {
+  const FormationConfig config = triangle_config();
+  const auto team = team_at_rest(config, Pose2{{2.0, 1.0}, 0.4}, 10.0);
+  const LaserScan scan = empty_scan(10.0);
+  FormationController controller(config, 1);
+  ControlOutput out;
+  controller.step(input_for(1, team, &scan, 10.0), &out);
+  EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  EXPECT_NEAR(out.diagnostics.total_world_N.norm(), 0.0, 1e-9);
+  EXPECT_EQ(out.command.linear_mps, 0.0);
+  EXPECT_EQ(out.command.angular_radps, 0.0);
+}
+
+TEST(FormationController, FollowerTotalIsStructurePlusDampingPlusEnvironment) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 5.0);
+  team[1]->T_world_robot.translation_m += Eigen::Vector2d(-0.3, 0.2);
+  team[1]->linear_velocity_mps = 0.2;
+  // A wall 0.6 m to the follower's left.
+  const Eigen::Vector2d p = team[1]->T_world_robot.translation_m;
+  const harness::SegmentWorld world({{{p.x() - 3.0, p.y() + 0.6}, {p.x() + 3.0, p.y() + 0.6}}});
+  const LaserScan scan = world.scan(team[1]->T_world_robot, harness::LaserSpec{}, 5.0);
+  FormationController controller(config, 1);
+  ControlOutput out;
+  controller.step(input_for(1, team, &scan, 5.0), &out);
+  const ControlDiagnostics& d = out.diagnostics;
+  ASSERT_EQ(d.safe_stop, SafeStopReason::kNone);
+  EXPECT_FALSE(d.environment.influential.empty());
+  EXPECT_LT(d.environment_world_N.y(), 0.0);  // pushed away from the wall on the left
+  EXPECT_LT(d.damping_world_N.x(), 0.0);      // opposes the forward motion
+  const Eigen::Vector2d sum = d.structure.total_world_N + d.damping_world_N + d.environment_world_N;
+  ASSERT_FALSE(d.total_saturated);
+  EXPECT_NEAR((d.total_world_N - sum).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((d.total_robot_N - team[1]->T_world_robot.rotate_to_child(sum)).norm(), 0.0, 1e-9);
+}
+
+TEST(FormationController, LeaderTotalIsAttractionPlusStructureOnly) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  team[2]->T_world_robot.translation_m += Eigen::Vector2d(-0.5, 0.0);  // a lagging follower
+  FormationController controller(config, 0);
+  ControlInput input = input_for(0, team, nullptr, 1.0);  // the leader needs no scan
+  input.attraction.force_world_N = {20.0, 0.0};  // more than the saturated lagging link
+  ControlOutput out;
+  controller.step(input, &out);
+  const ControlDiagnostics& d = out.diagnostics;
+  ASSERT_EQ(d.safe_stop, SafeStopReason::kNone);
+  EXPECT_TRUE(d.is_leader);
+  EXPECT_LT(d.structure.total_world_N.x(), 0.0);  // the follower holds the leader back
+  EXPECT_EQ(d.damping_world_N, Eigen::Vector2d::Zero());
+  EXPECT_EQ(d.environment_world_N, Eigen::Vector2d::Zero());
+  EXPECT_NEAR((d.total_world_N - (input.attraction.force_world_N + d.structure.total_world_N)).norm(), 0.0, 1e-9);
+  EXPECT_GT(out.command.linear_mps, 0.0);
+}
+
+TEST(FormationController, TotalForceIsSaturated) {
+  FormationConfig config = triangle_config();
+  config.controller.max_total_force_N = 3.0;
+  const auto team = team_at_rest(config, Pose2{}, 1.0);
+  FormationController controller(config, 0);
+  ControlInput input = input_for(0, team, nullptr, 1.0);
+  input.attraction.force_world_N = {50.0, 0.0};
+  ControlOutput out;
+  controller.step(input, &out);
+  EXPECT_TRUE(out.diagnostics.total_saturated);
+  EXPECT_NEAR(out.diagnostics.total_world_N.norm(), 3.0, 1e-9);
+}
+
+// Drives the follower until it is moving, then makes `spoil` spoil the input, and checks
+// that it brakes for `reason` down to a full stop, and resumes once the input is good.
+void expect_brakes_and_recovers(StaleTeammatePolicy policy, SafeStopReason reason,
+                                const std::function<void(ControlInput*)>& spoil) {
+  FormationConfig config = triangle_config();
+  config.controller.stale_teammate_policy = policy;
+  FormationController controller(config, 1);
+  ControlOutput out;
+  double now = 0.0;
+  auto team = team_at_rest(config, Pose2{}, now);
+  team[0]->T_world_robot.translation_m.x() += 1.0;  // the leader ran ahead: the follower drives
+  for (int k = 0; k < 20; ++k, now += 0.1) {
+    for (auto& mate : team) mate->stamp_s = now;
+    const LaserScan scan = empty_scan(now);
+    controller.step(input_for(1, team, &scan, now), &out);
+  }
+  ASSERT_GT(out.command.linear_mps, 0.1);
+  for (int k = 0; k < 40; ++k, now += 0.1) {
+    for (auto& mate : team) mate->stamp_s = now;
+    const LaserScan scan = empty_scan(now);
+    ControlInput input = input_for(1, team, &scan, now);
+    spoil(&input);
+    const double before = controller.motion_generator().state().linear_mps;
+    controller.step(input, &out);
+    EXPECT_EQ(out.diagnostics.safe_stop, reason);
+    EXPECT_LE(out.diagnostics.motion.state.linear_mps, before);  // never speeds up
+  }
+  EXPECT_EQ(out.command.linear_mps, 0.0);
+  EXPECT_EQ(out.command.angular_radps, 0.0);
+  for (auto& mate : team) mate->stamp_s = now;
+  const LaserScan scan = empty_scan(now);
+  controller.step(input_for(1, team, &scan, now), &out);
+  EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  EXPECT_GT(out.diagnostics.total_world_N.x(), 0.0);
+}
+
+TEST(FormationControllerSafety, StaleTeammateBrakes) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kTeammateStale,
+                             [](ControlInput* in) { in->team[2]->stamp_s -= 1.5; });
+}
+
+TEST(FormationControllerSafety, TeammateNeverHeardOfBrakes) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kTeammateStale,
+                             [](ControlInput* in) { in->team[2].reset(); });
+}
+
+TEST(FormationControllerSafety, TeammateFromTheFutureCountsAsStale) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kTeammateStale,
+                             [](ControlInput* in) { in->team[0]->stamp_s += 5.0; });
+}
+
+TEST(FormationControllerSafety, NonFiniteTeammateCountsAsStale) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kTeammateStale, [](ControlInput* in) {
+    in->team[0]->T_world_robot.translation_m.x() = std::numeric_limits<double>::quiet_NaN();
+  });
+}
+
+TEST(FormationControllerSafety, AllLinksStaleUnderDropLinksBrakes) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kDropLinks, SafeStopReason::kNoFreshLink,
+                             [](ControlInput* in) {
+                               in->team[0]->stamp_s -= 2.0;
+                               in->team[2]->stamp_s -= 2.0;
+                             });
+}
+
+TEST(FormationControllerSafety, MissingScanBrakes) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kNoScan,
+                             [](ControlInput* in) { in->scan = nullptr; });
+}
+
+TEST(FormationControllerSafety, StaleScanBrakes) {
+  static LaserScan old_scan = empty_scan(-100.0);
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kScanStale,
+                             [](ControlInput* in) { in->scan = &old_scan; });
+}
+
+TEST(FormationControllerSafety, InvalidOwnStateBrakes) {
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kOwnStateInvalid, [](ControlInput* in) {
+    in->own.T_world_robot.heading_rad = std::numeric_limits<double>::infinity();
+  });
+}
+
+TEST(FormationControllerSafety, DropLinksKeepsGoingOnTheFreshLinks) {
+  FormationConfig config = triangle_config();
+  config.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  auto team = team_at_rest(config, Pose2{}, 3.0);
+  team[0]->T_world_robot.translation_m.x() += 1.0;
+  team[2]->stamp_s = 0.0;  // the other follower is stale
+  const LaserScan scan = empty_scan(3.0);
+  FormationController controller(config, 1);
+  ControlOutput out;
+  controller.step(input_for(1, team, &scan, 3.0), &out);
+  EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  EXPECT_EQ(out.diagnostics.stale_teammates, std::vector<RobotIndex>{2});
+  for (const LinkForce& link : out.diagnostics.structure.links) EXPECT_NE(link.other, 2u);
+  EXPECT_GT(out.diagnostics.total_world_N.x(), 0.0);
+}
+
+TEST(FormationControllerSafety, StaleLeaderUnderDropLinksDropsTorsionalLinks) {
+  FormationConfig config = triangle_config();
+  config.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  auto team = team_at_rest(config, Pose2{}, 3.0);
+  team[0]->stamp_s = 0.0;
+  const LaserScan scan = empty_scan(3.0);
+  FormationController controller(config, 1);
+  ControlOutput out;
+  controller.step(input_for(1, team, &scan, 3.0), &out);
+  EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  for (const LinkForce& link : out.diagnostics.structure.links) {
+    EXPECT_EQ(link.kind, LinkForce::Kind::kLinear);
+    EXPECT_EQ(link.other, 2u);
+  }
+}
+
+TEST(FormationController, TeamOfTheWrongSizeIsAProgrammingError) {
+  const FormationConfig config = triangle_config();
+  FormationController controller(config, 1);
+  ControlInput input;
+  input.team.resize(2);
+  ControlOutput out;
+  EXPECT_THROW(controller.step(input, &out), std::invalid_argument);
+}
+
+TEST(FormationController, SameInputsGiveBitIdenticalCommands) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{{0.3, 0.1}, 0.2}, 0.0);
+  team[0]->T_world_robot.translation_m.x() += 0.7;
+  const harness::SegmentWorld world({{{-5.0, 1.3}, {5.0, 1.3}}});
+  FormationController a(config, 1), b(config, 1);
+  ControlOutput out_a, out_b;
+  for (int k = 0; k < 50; ++k) {
+    const double now = 0.1 * k;
+    for (auto& mate : team) mate->stamp_s = now;
+    const LaserScan scan = world.scan(team[1]->T_world_robot, harness::LaserSpec{}, now);
+    a.step(input_for(1, team, &scan, now), &out_a);
+    b.step(input_for(1, team, &scan, now), &out_b);
+    EXPECT_EQ(out_a.command.linear_mps, out_b.command.linear_mps);
+    EXPECT_EQ(out_a.command.angular_radps, out_b.command.angular_radps);
+  }
+}
+
+}  // namespace
+}  // namespace formation

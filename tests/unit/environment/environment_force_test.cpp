@@ -1,0 +1,147 @@
+// Environment forces (eq. 7-9): influence zones, repulsive and tangential parts, the
+// corridor exception and saturation.
+#include "formation/environment/environment_force.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "formation/common/angle.h"
+
+namespace formation {
+namespace {
+
+LineSegment segment(Eigen::Vector2d start, Eigen::Vector2d end) {
+  LineSegment s;
+  s.start_m = start;
+  s.end_m = end;
+  s.point_count = 10;
+  return s;
+}
+
+EnvironmentForceOptions unbounded() {
+  EnvironmentForceOptions options;
+  options.influence_zone_margin_m = 0.0;
+  options.max_segment_force_N = options.max_environment_force_N = 1e9;
+  return options;
+}
+
+TEST(InfluenceZone, ContainsTheRobotOnlyWhenItsProjectionFallsOnTheSegment) {
+  EXPECT_TRUE(in_influence_zone(segment({1.0, -0.5}, {1.0, 0.5}), 0.0));
+  EXPECT_TRUE(in_influence_zone(segment({1.0, 0.0}, {1.0, 0.5}), 0.0));   // at an end
+  EXPECT_FALSE(in_influence_zone(segment({1.0, 0.2}, {1.0, 0.8}), 0.0));  // beside it
+  EXPECT_FALSE(in_influence_zone(segment({-2.0, 1.0}, {-0.1, 1.0}), 0.0));
+  // Orientation of the segment does not matter.
+  EXPECT_TRUE(in_influence_zone(segment({1.0, 0.5}, {1.0, -0.5}), 0.0));
+  // The margin widens the zone beyond the ends.
+  EXPECT_TRUE(in_influence_zone(segment({1.0, 0.2}, {1.0, 0.8}), 0.25));
+  EXPECT_FALSE(in_influence_zone(segment({1.0, 0.3}, {1.0, 0.8}), 0.25));
+}
+
+TEST(EnvironmentForce, SegmentsOutsideTheZoneAreDiscarded) {
+  EnvironmentForce force;
+  compute_environment_force({segment({1.0, 0.2}, {1.0, 0.8})}, std::nullopt, unbounded(), &force);
+  EXPECT_EQ(force.influential.size(), 0u);
+  EXPECT_EQ(force.outside_influence_zone, 1u);
+  EXPECT_EQ(force.total_robot_N, Eigen::Vector2d::Zero());
+}
+
+TEST(EnvironmentForce, RepulsionIsKOverDSquaredAwayFromTheLine) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  // Wall 0.5 m to the left of the robot, running along x.
+  compute_environment_force({segment({-1.0, 0.5}, {1.0, 0.5})}, std::nullopt, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_NEAR(force.influential[0].distance_m, 0.5, 1e-12);
+  const Eigen::Vector2d expected(0.0, -options.repulsion_gain_Nm2 / 0.25);
+  EXPECT_NEAR((force.influential[0].repulsive_robot_N - expected).norm(), 0.0, 1e-9);
+  // No leader known: no tangential part.
+  EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
+  EXPECT_NEAR((force.total_robot_N - expected).norm(), 0.0, 1e-9);
+}
+
+TEST(EnvironmentForce, DistanceIsToTheSupportingLineNotTheNearestPoint) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  // Oblique wall through (1, 0) at 45 degrees: line distance 1/sqrt(2).
+  compute_environment_force({segment({0.5, -0.5}, {2.0, 1.0})}, std::nullopt, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_NEAR(force.influential[0].distance_m, 1.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(force.influential[0].repulsive_robot_N.norm(), options.repulsion_gain_Nm2 * 2.0, 1e-9);
+  const Eigen::Vector2d outward = Eigen::Vector2d(-1.0, 1.0).normalized();
+  EXPECT_NEAR(force.influential[0].repulsive_robot_N.normalized().dot(outward), 1.0, 1e-12);
+}
+
+TEST(EnvironmentForce, TangentialPartPointsAlongTheSegmentTowardsTheLeader) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  // Wall across the path 0.5 m ahead (along y); leader ahead and to the right, heading +x.
+  const LeaderView leader{{2.0, -0.7}, 0.0};
+  compute_environment_force({segment({0.5, 1.0}, {0.5, -1.0})}, leader, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  const SegmentForce& f = force.influential[0];
+  EXPECT_FALSE(f.corridor_exception);
+  const double magnitude = options.repulsion_gain_Nm2 / 0.25;
+  EXPECT_NEAR((f.tangential_robot_N - Eigen::Vector2d(0.0, -magnitude)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((f.repulsive_robot_N - Eigen::Vector2d(-magnitude, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(-magnitude, -magnitude)).norm(), 0.0, 1e-9);
+}
+
+TEST(EnvironmentForce, CorridorExceptionDropsTheTangentialPartOfParallelWalls) {
+  EnvironmentForceOptions options = unbounded();
+  options.corridor_angle_threshold_rad = deg_to_rad(15.0);
+  EnvironmentForce force;
+  // Corridor wall along x at y = 0.6; the leader ahead, heading 10 degrees off the wall.
+  const LeaderView leader{{2.0, 0.1}, deg_to_rad(10.0)};
+  compute_environment_force({segment({-1.0, 0.6}, {1.5, 0.6})}, leader, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_TRUE(force.influential[0].corridor_exception);
+  EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
+  // Beyond the threshold the tangential part is back.
+  const LeaderView turned{{2.0, 0.1}, deg_to_rad(20.0)};
+  compute_environment_force({segment({-1.0, 0.6}, {1.5, 0.6})}, turned, options, &force);
+  EXPECT_FALSE(force.influential[0].corridor_exception);
+  EXPECT_GT(force.influential[0].tangential_robot_N.x(), 0.0);
+  // The threshold compares lines, not directions: a leader heading the other way too.
+  const LeaderView reversed{{2.0, 0.1}, M_PI - deg_to_rad(5.0)};
+  compute_environment_force({segment({-1.0, 0.6}, {1.5, 0.6})}, reversed, options, &force);
+  EXPECT_TRUE(force.influential[0].corridor_exception);
+}
+
+TEST(EnvironmentForce, SegmentAndTotalForcesAreSaturated) {
+  EnvironmentForceOptions options = unbounded();
+  options.max_segment_force_N = 10.0;
+  options.max_environment_force_N = 5.0;
+  EnvironmentForce force;
+  // A wall 5 cm to the left and one 0.3 m ahead: each far above the 10 N bound, and their
+  // bounded sum (7.7 N) still above the 5 N bound of E_i.
+  const std::vector<LineSegment> walls{segment({-1.0, 0.05}, {1.0, 0.05}),
+                                       segment({0.3, -1.0}, {0.3, 1.0})};
+  compute_environment_force(walls, LeaderView{{2.0, 0.0}, M_PI / 2.0}, options, &force);
+  ASSERT_EQ(force.influential.size(), 2u);
+  for (const SegmentForce& f : force.influential) {
+    EXPECT_TRUE(f.saturated);
+    EXPECT_NEAR((f.repulsive_robot_N + f.tangential_robot_N).norm(), 10.0, 1e-9);
+  }
+  EXPECT_TRUE(force.saturated);
+  EXPECT_NEAR(force.total_robot_N.norm(), 5.0, 1e-9);
+}
+
+TEST(EnvironmentForce, RobotOnTheLineGetsABoundedPushNotInfinity) {
+  EnvironmentForceOptions options;
+  EnvironmentForce force;
+  compute_environment_force({segment({-1.0, 0.0}, {1.0, 0.0})}, std::nullopt, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_TRUE(force.total_robot_N.allFinite());
+  EXPECT_NEAR(force.total_robot_N.norm(), options.max_segment_force_N, 1e-9);
+}
+
+TEST(EnvironmentForce, EqualWallsOnBothSidesCancel) {
+  EnvironmentForce force;
+  compute_environment_force({segment({-1.0, -0.6}, {1.0, -0.6}), segment({1.0, 0.6}, {-1.0, 0.6})},
+                            LeaderView{{2.0, 0.0}, 0.0}, unbounded(), &force);
+  EXPECT_NEAR(force.total_robot_N.norm(), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace formation
