@@ -17,9 +17,14 @@ if(FORMATION_BUILD_TESTS)
   formation_test(motion_test unit/motion/motion_generator_test.cpp)
   formation_test(environment_test
     unit/environment/scan_points_test.cpp
-    unit/environment/outlier_filter_test.cpp
     unit/environment/split_and_merge_test.cpp
     unit/environment/environment_force_test.cpp)
+  # Compares the outlier filter with PCL's own filter classes: the one test that includes
+  # PCL, kept apart so no other test pays for its headers.
+  formation_test(outlier_filter_test unit/environment/outlier_filter_test.cpp)
+  target_include_directories(outlier_filter_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(outlier_filter_test PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(outlier_filter_test PRIVATE ${PCL_LIBRARIES})
   formation_test(control_test unit/control/formation_controller_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)
   formation_test(closed_loop_test integration/closed_loop_test.cpp)

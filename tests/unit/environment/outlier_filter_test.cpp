@@ -1,7 +1,13 @@
 // The PCL outlier filters remove isolated returns and keep the beam order.
 #include "formation/environment/outlier_filter.h"
 
+#include <random>
+
 #include <gtest/gtest.h>
+#include <pcl/filters/radius_outlier_removal.h>
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 namespace formation {
 namespace {
@@ -57,6 +63,92 @@ TEST(OutlierFilter, IsReusableAcrossScansOfDifferentSizes) {
   for (int k = 0; k < 5; ++k) short_wall.emplace_back(0.5 + 0.03 * k, 1.0);
   filter.filter(short_wall, &kept);
   EXPECT_EQ(kept.size(), 5u);
+}
+
+// Random scan-like clouds: walls of returns with noise, plus scattered specks.
+std::vector<Eigen::Vector2d> random_scan_cloud(std::mt19937* rng, std::size_t count) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<Eigen::Vector2d> points;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (unit(*rng) < 0.1) {
+      points.emplace_back(3.0 * unit(*rng) - 1.5, 3.0 * unit(*rng) - 1.5);  // a speck
+    } else {
+      const double t = static_cast<double>(k) / static_cast<double>(count);
+      points.emplace_back(1.0 + noise(*rng), -1.5 + 3.0 * t + noise(*rng));
+    }
+  }
+  return points;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr to_cloud(const std::vector<Eigen::Vector2d>& points) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : points) cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f));
+  return cloud;
+}
+
+std::vector<std::size_t> as_sizes(const pcl::Indices& indices) {
+  return std::vector<std::size_t>(indices.begin(), indices.end());
+}
+
+// The filter applies PCL's rules over PCL's search structures for speed; PCL's own filter
+// classes are the reference it must agree with, point for point.
+TEST(OutlierFilter, RadiusRuleEqualsPclRadiusOutlierRemoval) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto points = random_scan_cloud(&rng, 20 + 10 * trial);
+    OutlierFilterOptions options;
+    options.radius_m = 0.05 + 0.005 * trial;
+    options.min_neighbors = 1 + trial % 4;
+    pcl::RadiusOutlierRemoval<pcl::PointXYZ> reference;
+    reference.setRadiusSearch(options.radius_m);
+    reference.setMinNeighborsInRadius(options.min_neighbors);
+    reference.setInputCloud(to_cloud(points));
+    pcl::Indices expected;
+    reference.filter(expected);
+    OutlierFilter filter(options);
+    std::vector<std::size_t> kept;
+    filter.filter(points, &kept);
+    EXPECT_EQ(kept, as_sizes(expected)) << "trial " << trial;
+  }
+}
+
+TEST(OutlierFilter, StatisticalRuleEqualsPclStatisticalOutlierRemoval) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto points = random_scan_cloud(&rng, 20 + 10 * trial);
+    OutlierFilterOptions options;
+    options.kind = OutlierFilterKind::kStatistical;
+    options.mean_k = 2 + trial % 8;
+    options.stddev_multiplier = 0.5 + 0.05 * trial;
+    pcl::StatisticalOutlierRemoval<pcl::PointXYZ> reference;
+    reference.setMeanK(options.mean_k);
+    reference.setStddevMulThresh(options.stddev_multiplier);
+    reference.setInputCloud(to_cloud(points));
+    pcl::Indices expected;
+    reference.filter(expected);
+    OutlierFilter filter(options);
+    std::vector<std::size_t> kept;
+    filter.filter(points, &kept);
+    EXPECT_EQ(kept, as_sizes(expected)) << "trial " << trial;
+  }
+}
+
+TEST(OutlierFilter, LargeCloudsUseTheKdTreeAndAgreeToo) {
+  std::mt19937 rng(3);
+  const auto points = random_scan_cloud(&rng, 2500);
+  OutlierFilterOptions options;
+  options.radius_m = 0.02;
+  pcl::RadiusOutlierRemoval<pcl::PointXYZ> reference;
+  reference.setRadiusSearch(options.radius_m);
+  reference.setMinNeighborsInRadius(options.min_neighbors);
+  reference.setInputCloud(to_cloud(points));
+  pcl::Indices expected;
+  reference.filter(expected);
+  OutlierFilter filter(options);
+  std::vector<std::size_t> kept;
+  filter.filter(points, &kept);
+  EXPECT_EQ(kept, as_sizes(expected));
 }
 
 }  // namespace

@@ -1,0 +1,157 @@
+// Times one follower control cycle of the formation stack and each of its stages, on a
+// 181-beam SICK LMS200 scan of a 2 m corridor with a doorway, with two teammates.
+// Each benchmark repeats and reports its median; run build/bin/control_cycle_benchmark.
+#include <benchmark/benchmark.h>
+
+#include "formation/config/load_formation_config.h"
+#include "formation/control/formation_controller.h"
+#include "formation/environment/environment_force.h"
+#include "formation/environment/outlier_filter.h"
+#include "formation/environment/scan_points.h"
+#include "formation/environment/split_and_merge.h"
+#include "formation/motion/motion_generator.h"
+#include "harness/sim/segment_world.h"
+
+namespace formation {
+namespace {
+
+struct Scene {
+  FormationConfig config;
+  std::vector<std::optional<RobotState>> team;
+  LaserScan scan;
+};
+
+// The left follower of the triangle in a corridor 2 m wide whose left wall has a 0.9 m
+// doorway beside the robot; the leader 1.5 m ahead, the other follower 1.8 m to the right.
+const Scene& scene() {
+  static const Scene s = [] {
+    Scene scene;
+    scene.config = load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
+    const harness::SegmentWorld corridor({{{-10.0, -1.0}, {10.0, -1.0}},
+                                          {{-10.0, 1.0}, {-0.2, 1.0}},
+                                          {{0.7, 1.0}, {10.0, 1.0}},
+                                          {{-0.2, 1.0}, {-0.2, 2.0}},
+                                          {{0.7, 1.0}, {0.7, 2.0}}});
+    const std::vector<Pose2> poses{{{1.2, 0.3}, 0.05}, {{0.0, 0.4}, 0.0}, {{0.1, -0.5}, -0.05}};
+    for (const Pose2& pose : poses) {
+      RobotState state;
+      state.T_world_robot = pose;
+      state.linear_velocity_mps = 0.3;
+      state.stamp_s = 100.0;
+      scene.team.push_back(state);
+    }
+    harness::LaserSpec laser;
+    laser.T_robot_sensor.translation_m = {0.16, 0.0};
+    scene.scan = corridor.scan(poses[1], laser, 100.0);
+    return scene;
+  }();
+  return s;
+}
+
+void BM_FollowerControlCycle(benchmark::State& state) {
+  const Scene& s = scene();
+  FormationController controller(s.config, 1);
+  ControlInput input;
+  input.own = *s.team[1];
+  input.team = s.team;
+  input.scan = &s.scan;
+  ControlOutput out;
+  double now = 100.0;
+  for (auto _ : state) {
+    input.now_s = now;
+    controller.step(input, &out);
+    benchmark::DoNotOptimize(out.command);
+    now += 1e-6;  // stays fresh; dt is clamped, the work is the same
+  }
+  state.counters["segments"] = static_cast<double>(out.diagnostics.scan.segments_robot.size());
+  state.counters["influential"] = static_cast<double>(out.diagnostics.environment.influential.size());
+  state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
+}
+
+void BM_ScanPoints(benchmark::State& state) {
+  const Scene& s = scene();
+  ScanPoints points;
+  for (auto _ : state) {
+    extract_scan_points(s.scan, s.config.scan.security_distance_m, &points);
+    benchmark::DoNotOptimize(points.points_robot_m.data());
+  }
+}
+
+ScanPoints scene_points() {
+  ScanPoints points;
+  extract_scan_points(scene().scan, scene().config.scan.security_distance_m, &points);
+  return points;
+}
+
+// A cloud of `count` returns along a wall, as a scan at finer resolution gives.
+std::vector<Eigen::Vector2d> wall_points(std::size_t count) {
+  std::vector<Eigen::Vector2d> points;
+  for (std::size_t k = 0; k < count; ++k) points.emplace_back(1.0, -1.5 + 3.0 * k / count);
+  return points;
+}
+
+void BM_OutlierFilterOnWall(benchmark::State& state) {
+  const auto points = wall_points(static_cast<std::size_t>(state.range(0)));
+  OutlierFilter filter(scene().config.scan.outlier_filter);
+  std::vector<std::size_t> kept;
+  for (auto _ : state) {
+    filter.filter(points, &kept);
+    benchmark::DoNotOptimize(kept.data());
+  }
+}
+
+void BM_OutlierFilter(benchmark::State& state, OutlierFilterKind kind) {
+  const ScanPoints points = scene_points();
+  OutlierFilterOptions options = scene().config.scan.outlier_filter;
+  options.kind = kind;
+  OutlierFilter filter(options);
+  std::vector<std::size_t> kept;
+  for (auto _ : state) {
+    filter.filter(points.points_robot_m, &kept);
+    benchmark::DoNotOptimize(kept.data());
+  }
+}
+
+void BM_SplitAndMerge(benchmark::State& state) {
+  const ScanPoints points = scene_points();
+  for (auto _ : state) {
+    auto segments = split_and_merge(points.points_robot_m, scene().config.scan.segmentation);
+    benchmark::DoNotOptimize(segments.data());
+  }
+}
+
+void BM_EnvironmentForce(benchmark::State& state) {
+  const auto segments = split_and_merge(scene_points().points_robot_m, scene().config.scan.segmentation);
+  const LeaderView leader{{1.2, -0.1}, 0.05};
+  EnvironmentForce force;
+  for (auto _ : state) {
+    compute_environment_force(segments, leader, scene().config.environment, &force);
+    benchmark::DoNotOptimize(force.total_robot_N);
+  }
+}
+
+void BM_MotionGenerator(benchmark::State& state) {
+  MotionGenerator generator(scene().config.motion_model, scene().config.motion_limits);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(generator.advance({2.0, 0.5}, 0.1));
+  }
+}
+
+constexpr int kRepetitions = 15;
+
+BENCHMARK(BM_FollowerControlCycle)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScanPoints)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_OutlierFilter, radius, OutlierFilterKind::kRadius)
+    ->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_OutlierFilter, statistical, OutlierFilterKind::kStatistical)
+    ->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OutlierFilterOnWall)->Arg(181)->Arg(361)
+    ->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SplitAndMerge)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvironmentForce)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MotionGenerator)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace formation
+
+BENCHMARK_MAIN();
