@@ -28,6 +28,12 @@ if(FORMATION_BUILD_TESTS)
   formation_test(control_test unit/control/formation_controller_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)
   formation_test(closed_loop_test integration/closed_loop_test.cpp)
+
+  # cmake --install gives another project a working find_package(FormationStack).
+  add_test(NAME InstallAndConsume
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/install_consumer.cmake)
 endif()
 
 if(FORMATION_BUILD_BENCHMARKS)
