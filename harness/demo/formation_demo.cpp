@@ -16,30 +16,9 @@
 
 #include "formation/config/load_formation_config.h"
 #include "harness/sim/kinematic_formation_run.h"
+#include "harness/sim/narrowing_corridor.h"
+#include "harness/sim/pioneer_3at.h"
 
-namespace {
-
-// Circumradius of a Pioneer 3-AT footprint (0.51 m x 0.50 m) [m].
-constexpr double kFootprintCircumradius_m = 0.357;
-
-// A corridor 4 m wide that narrows at 45 degrees to `narrow_width_m` for 6 m, then widens
-// again: narrower than the formation, so the followers must close in and spread out after.
-harness::SegmentWorld corridor_with_narrowing(double narrow_width_m) {
-  const double wide = 2.0, narrow = narrow_width_m / 2.0, taper = wide - narrow;
-  const double start = 8.0, narrow_start = start + taper, narrow_end = narrow_start + 6.0;
-  const double end = narrow_end + taper, length = 30.0;
-  std::vector<harness::Wall> walls;
-  for (const double side : {1.0, -1.0}) {
-    const std::vector<Eigen::Vector2d> outline{{-3.0, side * wide},        {start, side * wide},
-                                               {narrow_start, side * narrow}, {narrow_end, side * narrow},
-                                               {end, side * wide},          {length, side * wide}};
-    for (std::size_t k = 0; k + 1 < outline.size(); ++k) walls.push_back({outline[k], outline[k + 1]});
-  }
-  walls.push_back({{-3.0, -wide}, {-3.0, wide}});
-  return harness::SegmentWorld(std::move(walls));
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Drive a three-robot formation through a corridor narrower than itself, with the "
@@ -72,14 +51,17 @@ int main(int argc, char** argv) {
       std::cerr << "formation-demo: cannot write " << csv_path << "\n";
       return 2;
     }
+    csv.precision(10);
     csv << "time_s,robot,x_m,y_m,theta_rad,v_mps,w_radps,clearance_m\n";
   }
 
   harness::LaserSpec laser;  // SICK LMS200: 181 beams over 180 degrees, 8 m
-  laser.T_robot_sensor.translation_m = {0.16, 0.0};
+  laser.T_robot_sensor.translation_m = {harness::kPioneer3atLaserForward_m, 0.0};
+  harness::NarrowingCorridor corridor;
+  corridor.narrow_width_m = narrow_width_m;
   const Eigen::Vector2d goal(25.0, 0.0);
-  harness::KinematicFormationRun run(config, corridor_with_narrowing(narrow_width_m), laser, formation::Pose2{},
-                                     goal);
+  harness::KinematicFormationRun run(config, corridor.world(), laser, formation::Pose2{}, goal);
+  const double circumradius_m = harness::pioneer_3at_circumradius_m();
   const auto& names = config.formation.robot_names;
 
   std::printf("formation-demo: %zu robots, corridor narrowing to %.2f m, goal (%.1f, %.1f)\n",
@@ -110,10 +92,10 @@ int main(int argc, char** argv) {
   }
 
   const bool reached = run.leader_status() == formation::AttractionStatus::kGoalReached;
-  const bool clear = min_clearance_m > kFootprintCircumradius_m;
+  const bool clear = min_clearance_m > circumradius_m;
   std::printf("goal reached: %s after %.1f s\n", reached ? "yes" : "no", run.now_s());
   std::printf("min centre-to-wall clearance: %.3f m (footprint circumradius %.3f m): %s\n",
-              min_clearance_m, kFootprintCircumradius_m, clear ? "clear" : "CONTACT");
+              min_clearance_m, circumradius_m, clear ? "clear" : "CONTACT");
   std::printf("formation error: max %.3f m, final %.3f m\n", max_error_m, run.formation_error_m());
   return reached && clear ? 0 : 1;
 }

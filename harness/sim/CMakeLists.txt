@@ -2,6 +2,7 @@
 add_library(harness_sim STATIC
   src/segment_world.cpp
   src/kinematic_formation_run.cpp
+  src/narrowing_corridor.cpp
   src/unicycle.cpp)
 target_include_directories(harness_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(harness_sim PUBLIC formation::stack)

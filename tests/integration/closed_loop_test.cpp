@@ -8,24 +8,11 @@
 
 #include "formation/config/load_formation_config.h"
 #include "harness/sim/kinematic_formation_run.h"
+#include "harness/sim/narrowing_corridor.h"
+#include "harness/sim/pioneer_3at.h"
 
 namespace formation {
 namespace {
-
-constexpr double kFootprintCircumradius_m = 0.357;  // Pioneer 3-AT, 0.51 m x 0.50 m
-
-// 4 m corridor narrowing at 45 degrees to `narrow_m` between x = 8 + taper and 14 + taper.
-harness::SegmentWorld narrowing(double narrow_m) {
-  const double wide = 2.0, narrow = narrow_m / 2.0, taper = wide - narrow;
-  std::vector<harness::Wall> walls{{{-3.0, -wide}, {-3.0, wide}}};
-  for (const double side : {1.0, -1.0}) {
-    const std::vector<Eigen::Vector2d> outline{{-3.0, side * wide},         {8.0, side * wide},
-                                               {8.0 + taper, side * narrow}, {14.0 + taper, side * narrow},
-                                               {14.0 + 2 * taper, side * wide}, {30.0, side * wide}};
-    for (std::size_t k = 0; k + 1 < outline.size(); ++k) walls.push_back({outline[k], outline[k + 1]});
-  }
-  return harness::SegmentWorld(std::move(walls));
-}
 
 struct RunSummary {
   bool goal_reached = false;
@@ -39,10 +26,12 @@ RunSummary run(double narrow_m) {
   const FormationConfig config =
       load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
   harness::LaserSpec laser;
-  laser.T_robot_sensor.translation_m = {0.16, 0.0};
-  harness::KinematicFormationRun sim(config, narrowing(narrow_m), laser, Pose2{}, {25.0, 0.0});
+  laser.T_robot_sensor.translation_m = {harness::kPioneer3atLaserForward_m, 0.0};
+  harness::NarrowingCorridor corridor;
+  corridor.narrow_width_m = narrow_m;
+  harness::KinematicFormationRun sim(config, corridor.world(), laser, Pose2{}, {25.0, 0.0});
   RunSummary summary;
-  const double narrow_start = 8.0 + (2.0 - narrow_m / 2.0), narrow_end = narrow_start + 6.0;
+  const double narrow_start = corridor.narrow_start_x_m(), narrow_end = corridor.narrow_end_x_m();
   while (sim.now_s() < 150.0 && sim.leader_status() != AttractionStatus::kGoalReached) {
     sim.step();
     const auto& s = sim.states();
@@ -64,13 +53,14 @@ RunSummary run(double narrow_m) {
 
 TEST(ClosedLoop, TriangleSqueezesThroughANarrowCorridorAndRecoversItsShape) {
   const double rest_width_m = 1.8;
+  const double circumradius_m = harness::pioneer_3at_circumradius_m();
   for (const double narrow_m : {1.6, 1.2}) {
     const RunSummary summary = run(narrow_m);
     EXPECT_TRUE(summary.goal_reached) << narrow_m;
-    EXPECT_GT(summary.min_clearance_m, kFootprintCircumradius_m) << narrow_m;
+    EXPECT_GT(summary.min_clearance_m, circumradius_m) << narrow_m;
     // Inside the narrow part the followers are closer together than the corridor is wide.
     EXPECT_GT(summary.max_follower_spread_in_narrow_m, 0.0) << narrow_m;
-    EXPECT_LT(summary.max_follower_spread_in_narrow_m, narrow_m - 2.0 * kFootprintCircumradius_m + 1e-9)
+    EXPECT_LT(summary.max_follower_spread_in_narrow_m, narrow_m - 2.0 * circumradius_m + 1e-9)
         << narrow_m;
     // Afterwards the shape is back within 10 % of the rest spacing.
     EXPECT_LT(summary.final_formation_error_m, 0.1 * rest_width_m) << narrow_m;

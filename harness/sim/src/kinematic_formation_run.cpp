@@ -30,14 +30,11 @@ KinematicFormationRun::KinematicFormationRun(const formation::FormationConfig& c
 void KinematicFormationRun::step() {
   const std::size_t count = states_.size();
   // Every robot decides on the states of the same instant, then all move.
+  for (formation::RobotState& state : states_) state.stamp_s = now_s_;
   formation::ControlInput input;
   input.now_s = now_s_;
   input.team.assign(states_.begin(), states_.end());
   std::vector<formation::LaserScan> scans(count);
-  for (formation::RobotIndex k = 0; k < count; ++k) {
-    states_[k].stamp_s = now_s_;
-    input.team[k]->stamp_s = now_s_;
-  }
   for (formation::RobotIndex k = 0; k < count; ++k) {
     scans[k] = world_.scan(states_[k].T_world_robot, laser_, now_s_);
     input.own = states_[k];

@@ -225,6 +225,48 @@ TEST(FormationControllerSafety, StaleLeaderUnderDropLinksDropsTorsionalLinks) {
   }
 }
 
+// A column a - b - c, each linked only to its neighbours; `c_torsion` adds a torsional
+// link b - c, whose angle is measured from the leader's heading.
+FormationConfig column_config(bool c_torsion) {
+  return parse_formation_config(std::string(R"(
+formation:
+  robots: [a, b, c]
+  leader: a
+  shape: {a: [0, 0], b: [-1, 0], c: [-2, 0]}
+  links:
+    - {robots: [a, b]}
+    - {robots: [b, c], kind: )") + (c_torsion ? "both" : "linear") + "}\n", "column.yaml");
+}
+
+TEST(FormationControllerSafety, StaleUnlinkedLeaderStopsOnlyFollowersThatNeedItsHeading) {
+  for (const bool c_torsion : {false, true}) {
+    const FormationConfig config = column_config(c_torsion);
+    auto team = team_at_rest(config, Pose2{}, 3.0);
+    team[0]->stamp_s = 0.0;  // the leader is stale; c is not linked to it
+    const LaserScan scan = empty_scan(3.0);
+    FormationController controller(config, 2);
+    ControlOutput out;
+    controller.step(input_for(2, team, &scan, 3.0), &out);
+    EXPECT_EQ(out.diagnostics.safe_stop, c_torsion ? SafeStopReason::kTeammateStale : SafeStopReason::kNone)
+        << "torsional link b-c: " << c_torsion;
+  }
+}
+
+TEST(FormationControllerSafety, BrakingCycleReportsNoStaleScanData) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  const harness::SegmentWorld world({{{-5.0, 1.5}, {5.0, 1.5}}});
+  const LaserScan scan = world.scan(team[1]->T_world_robot, harness::LaserSpec{}, 1.0);
+  FormationController controller(config, 1);
+  ControlOutput out;
+  controller.step(input_for(1, team, &scan, 1.0), &out);
+  ASSERT_FALSE(out.diagnostics.scan.segments_robot.empty());
+  controller.step(input_for(1, team, nullptr, 1.1), &out);
+  EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNoScan);
+  EXPECT_TRUE(out.diagnostics.scan.segments_robot.empty());
+  EXPECT_TRUE(out.diagnostics.scan.kept.points_robot_m.empty());
+}
+
 TEST(FormationController, TeamOfTheWrongSizeIsAProgrammingError) {
   const FormationConfig config = triangle_config();
   FormationController controller(config, 1);

@@ -87,8 +87,32 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_cloud(const std::vector<Eigen::Vector2d>&
   return cloud;
 }
 
-std::vector<std::size_t> as_sizes(const pcl::Indices& indices) {
-  return std::vector<std::size_t>(indices.begin(), indices.end());
+// What PCL's own filter class for `options` keeps of `points`.
+std::vector<std::size_t> kept_by_pcl(const std::vector<Eigen::Vector2d>& points,
+                                     const OutlierFilterOptions& options) {
+  pcl::Indices kept;
+  if (options.kind == OutlierFilterKind::kRadius) {
+    pcl::RadiusOutlierRemoval<pcl::PointXYZ> reference;
+    reference.setRadiusSearch(options.radius_m);
+    reference.setMinNeighborsInRadius(options.min_neighbors);
+    reference.setInputCloud(to_cloud(points));
+    reference.filter(kept);
+  } else {
+    pcl::StatisticalOutlierRemoval<pcl::PointXYZ> reference;
+    reference.setMeanK(options.mean_k);
+    reference.setStddevMulThresh(options.stddev_multiplier);
+    reference.setInputCloud(to_cloud(points));
+    reference.filter(kept);
+  }
+  return std::vector<std::size_t>(kept.begin(), kept.end());
+}
+
+std::vector<std::size_t> kept_by_ours(const std::vector<Eigen::Vector2d>& points,
+                                      const OutlierFilterOptions& options) {
+  OutlierFilter filter(options);
+  std::vector<std::size_t> kept;
+  filter.filter(points, &kept);
+  return kept;
 }
 
 // The filter applies PCL's rules over PCL's search structures for speed; PCL's own filter
@@ -100,16 +124,7 @@ TEST(OutlierFilter, RadiusRuleEqualsPclRadiusOutlierRemoval) {
     OutlierFilterOptions options;
     options.radius_m = 0.05 + 0.005 * trial;
     options.min_neighbors = 1 + trial % 4;
-    pcl::RadiusOutlierRemoval<pcl::PointXYZ> reference;
-    reference.setRadiusSearch(options.radius_m);
-    reference.setMinNeighborsInRadius(options.min_neighbors);
-    reference.setInputCloud(to_cloud(points));
-    pcl::Indices expected;
-    reference.filter(expected);
-    OutlierFilter filter(options);
-    std::vector<std::size_t> kept;
-    filter.filter(points, &kept);
-    EXPECT_EQ(kept, as_sizes(expected)) << "trial " << trial;
+    EXPECT_EQ(kept_by_ours(points, options), kept_by_pcl(points, options)) << "trial " << trial;
   }
 }
 
@@ -121,16 +136,9 @@ TEST(OutlierFilter, StatisticalRuleEqualsPclStatisticalOutlierRemoval) {
     options.kind = OutlierFilterKind::kStatistical;
     options.mean_k = 2 + trial % 8;
     options.stddev_multiplier = 0.5 + 0.05 * trial;
-    pcl::StatisticalOutlierRemoval<pcl::PointXYZ> reference;
-    reference.setMeanK(options.mean_k);
-    reference.setStddevMulThresh(options.stddev_multiplier);
-    reference.setInputCloud(to_cloud(points));
-    pcl::Indices expected;
-    reference.filter(expected);
-    OutlierFilter filter(options);
-    std::vector<std::size_t> kept;
-    filter.filter(points, &kept);
-    EXPECT_EQ(kept, as_sizes(expected)) << "trial " << trial;
+    const std::vector<std::size_t> ours = kept_by_ours(points, options);
+    EXPECT_LT(ours.size(), points.size()) << "trial " << trial;  // the specks go
+    EXPECT_EQ(ours, kept_by_pcl(points, options)) << "trial " << trial;
   }
 }
 
@@ -139,16 +147,9 @@ TEST(OutlierFilter, LargeCloudsUseTheKdTreeAndAgreeToo) {
   const auto points = random_scan_cloud(&rng, 2500);
   OutlierFilterOptions options;
   options.radius_m = 0.02;
-  pcl::RadiusOutlierRemoval<pcl::PointXYZ> reference;
-  reference.setRadiusSearch(options.radius_m);
-  reference.setMinNeighborsInRadius(options.min_neighbors);
-  reference.setInputCloud(to_cloud(points));
-  pcl::Indices expected;
-  reference.filter(expected);
-  OutlierFilter filter(options);
-  std::vector<std::size_t> kept;
-  filter.filter(points, &kept);
-  EXPECT_EQ(kept, as_sizes(expected));
+  const std::vector<std::size_t> ours = kept_by_ours(points, options);
+  EXPECT_LT(ours.size(), points.size());
+  EXPECT_EQ(ours, kept_by_pcl(points, options));
 }
 
 }  // namespace

@@ -32,6 +32,19 @@ TEST(ScanPoints, InvalidReadingsAreIgnored) {
   EXPECT_EQ(points.invalid_readings, 1u);
 }
 
+TEST(ScanPoints, NonFiniteAnglesOrSensorPoseGiveNoPoints) {
+  LaserScan scan = five_beam_scan({1.0, 1.0, 1.0, 1.0, 1.0});
+  scan.angle_increment_rad = std::numeric_limits<double>::quiet_NaN();
+  ScanPoints points;
+  extract_scan_points(scan, 10.0, &points);
+  EXPECT_TRUE(points.points_robot_m.empty());
+  EXPECT_EQ(points.invalid_readings, 5u);
+  scan = five_beam_scan({1.0, 1.0, 1.0, 1.0, 1.0});
+  scan.T_robot_sensor.heading_rad = std::numeric_limits<double>::infinity();
+  extract_scan_points(scan, 10.0, &points);
+  EXPECT_TRUE(points.points_robot_m.empty());
+}
+
 TEST(ScanPoints, ReturnsBeyondTheSecurityDistanceAreDropped) {
   ScanPoints points;
   extract_scan_points(five_beam_scan({0.5, 1.4, 1.6, 3.0, 1.0}), 1.5, &points);

@@ -13,7 +13,11 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
       self_(self),
       scan_pipeline_(config.scan),
       motion_(config.motion_model, config.motion_limits),
-      endpoints_(config.formation.robot_count()) {}
+      endpoints_(config.formation.robot_count()) {
+  for (const TorsionalLink& link : config_.formation.torsional_links) {
+    has_torsional_link_ |= link.a == self || link.b == self;
+  }
+}
 
 bool FormationController::is_fresh(const std::optional<RobotState>& state, double now_s) const {
   if (!state || !state->is_finite()) return false;
@@ -53,6 +57,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.damping_world_N.setZero();
   diag.environment_world_N.setZero();
   diag.environment.clear();
+  diag.scan.clear();
   diag.attraction = Attraction{};
   diag.total_world_N.setZero();
   diag.total_robot_N.setZero();
@@ -66,8 +71,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
 
   // Teammates: which linked ones are fresh. With the leader-heading reference, a
   // follower's torsional links also depend on the leader's state.
-  const bool torsion_needs_leader =
-      spec.angle_reference == AngleReference::kLeaderHeading && !is_leader();
+  const bool torsion_needs_leader = spec.angle_reference == AngleReference::kLeaderHeading &&
+                                    !is_leader() && has_torsional_link_;
   const bool leader_fresh = is_leader() || is_fresh(input.team[spec.leader], input.now_s);
   bool any_linked_fresh = false;
   for (RobotIndex k = 0; k < spec.robot_count(); ++k) {

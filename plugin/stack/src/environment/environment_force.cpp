@@ -45,9 +45,10 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
       un = -foot / force.distance_m;
       magnitude_N = options.repulsion_gain_Nm2 / (force.distance_m * force.distance_m);
     } else {
-      // The robot centre is on the line: the laser saw the segment, so the free side is
-      // the side of the sensor, taken here as the side the segment's normal n = rot90(ut)
-      // would face for a scan taken counter-clockwise (start to end). Bounded maximum.
+      // The robot centre is on the line (a collision): un is undefined. The free side is
+      // the one the laser looked from. Segments run in beam order, and beams sweep
+      // counter-clockwise (increasing angle), so the sensor lies to the left of start->end:
+      // un = rot90(ut). The push is the bounded maximum.
       un = Eigen::Vector2d(-ut_line.y(), ut_line.x());
       magnitude_N = options.max_segment_force_N;
     }

@@ -18,6 +18,10 @@ void extract_scan_points(const LaserScan& scan, double security_distance_m, Scan
     const double angle_rad = scan.beam_angle_rad(k);
     const Eigen::Vector2d p_sensor(range_m * std::cos(angle_rad), range_m * std::sin(angle_rad));
     const Eigen::Vector2d p_robot = scan.T_robot_sensor.transform_point(p_sensor);
+    if (!p_robot.allFinite()) {  // a non-finite beam angle or sensor pose
+      ++out->invalid_readings;
+      continue;
+    }
     if (p_robot.squaredNorm() > security_distance_sq) {
       ++out->beyond_security_distance;
       continue;

@@ -48,7 +48,8 @@ struct ControlOutput {
 /// teammate is fresh), the robot brakes to a stop at its acceleration limits and reports
 /// the reason. It resumes by itself once the data are fresh again. With
 /// AngleReference::kLeaderHeading a follower's torsional links also need the leader's
-/// state, so a stale leader counts as stale for them.
+/// heading, so for a follower with torsional links a stale leader counts as a stale
+/// teammate even when the two are not linked.
 class FormationController {
  public:
   /// `config` must come from the config loader (validated); `self` < robot count.
@@ -70,6 +71,7 @@ class FormationController {
   ScanPipeline scan_pipeline_;
   MotionGenerator motion_;
   std::optional<double> last_cycle_s_;
+  bool has_torsional_link_ = false;
   std::vector<std::optional<LinkEndpoint>> endpoints_;
 };
 

@@ -25,6 +25,12 @@ struct ProcessedScan {
   std::size_t outliers_removed = 0;
   /// Segments fitted to the kept points, robot frame, scan order.
   std::vector<LineSegment> segments_robot;
+
+  void clear() {
+    kept.clear();
+    outliers_removed = 0;
+    segments_robot.clear();
+  }
 };
 
 /// The laser path of one control cycle: valid returns inside the security distance, PCL

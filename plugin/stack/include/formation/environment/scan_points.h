@@ -16,7 +16,7 @@ struct ScanPoints {
   /// beam_indices[k] is the beam of ranges_m that produced points_robot_m[k].
   std::vector<std::size_t> beam_indices;
   /// Readings that were not returns: NaN, inf, negative, below min range, at or beyond
-  /// max range (no echo).
+  /// max range (no echo), or whose point is not finite (non-finite angles or sensor pose).
   std::size_t invalid_readings = 0;
   /// Returns farther than the security distance from the robot centre (paper, IV-A.1).
   std::size_t beyond_security_distance = 0;
