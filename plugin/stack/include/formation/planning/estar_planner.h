@@ -1,0 +1,101 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formation/planning/grid_geometry.h"
+
+namespace formation {
+
+struct EStarOptions {
+  /// Cells whose centre lies within this many cells of the goal, and which see the goal
+  /// in a straight line over free cells, take the exact Euclidean distance instead of the
+  /// interpolated one, >= 0. A point source is where a first-order Eikonal solver makes
+  /// most of its error; seeding it exactly keeps the whole function within 1 % (mean) of
+  /// the Euclidean distance in free space.
+  double exact_seed_radius_cells = 6.0;
+  /// Path extraction: length of one gradient-descent step, in cells, > 0.
+  double descent_step_cells = 0.5;
+};
+
+/// E*, Philippsen's interpolated and dynamically replanning navigation function, on a
+/// grid of blocked and free cells.
+///
+/// The value of a cell approximates the length of the shortest obstacle-free path from its
+/// centre to the goal [m]: it solves the Eikonal equation |grad T| = 1 with the
+/// first-order upwind interpolation of two neighbours, one along each axis
+/// (T = (a + b + sqrt(2h^2 - (a - b)^2)) / 2 when |a - b| < h, min(a, b) + h otherwise),
+/// so paths are not bound to the grid's 8 directions. Values are kept as in LPA*: each
+/// cell has its value and its one-step lookahead, and changed cells are put on a priority
+/// queue, so a change repairs only the cells it affects, and only as far as the query
+/// needs: repair_until() stops as soon as the robot's cell is consistent.
+///
+/// The queue is ordered by value alone. A heuristic towards the robot, as D* Lite uses,
+/// does not suit this kernel: a value can exceed its larger upwind neighbour by almost
+/// nothing, so no positive heuristic is consistent, and with one the repair turned into a
+/// slowly converging refinement (hundreds of times the work of a full propagation).
+class EStarPlanner {
+ public:
+  EStarPlanner(const GridGeometry& geometry, const EStarOptions& options);
+
+  const GridGeometry& geometry() const { return geometry_; }
+
+  /// Sets the goal (world, inside the grid) and restarts propagation from it.
+  void set_goal(const Eigen::Vector2d& goal_world_m);
+  const std::optional<Eigen::Vector2d>& goal() const { return goal_world_m_; }
+
+  /// Marks a cell blocked (an inflated obstacle) or free; the repair happens lazily at
+  /// the next repair_until() or repair_all(). A change near the goal (inside the exact
+  /// seed disk) restarts propagation, since it can change which cells see the goal.
+  void set_blocked(const CellIndex& cell, bool blocked);
+  bool blocked(const CellIndex& cell) const { return blocked_[geometry_.linear(cell)] != 0; }
+
+  /// Propagates until the cell holding `robot_world_m` has its final value, or nothing is
+  /// left to propagate. Returns the number of cells expanded.
+  std::size_t repair_until(const Eigen::Vector2d& robot_world_m);
+  /// Propagates until every cell has its final value. Returns the cells expanded.
+  std::size_t repair_all();
+
+  /// The navigation function at a cell [m]; +inf when blocked or unreachable. Final only
+  /// for cells the last repair made consistent.
+  double value(const CellIndex& cell) const { return value_[geometry_.linear(cell)]; }
+  /// True when nothing is waiting to be propagated.
+  bool fully_consistent() const;
+
+  /// Follows the gradient of the navigation function from `start_world_m` to the goal;
+  /// returns waypoints in world [m], from the start to the goal, about descent_step_cells
+  /// apart, or an empty list when the start's cell is blocked or cannot reach the goal.
+  /// Call after repair_until(start).
+  std::vector<Eigen::Vector2d> extract_path(const Eigen::Vector2d& start_world_m) const;
+
+ private:
+  using QueueEntry = std::pair<double, std::uint32_t>;  // key, linear index
+
+  void reset_values();
+  double lookahead(std::size_t index) const;
+  void update_cell(std::size_t index);
+  void push(std::size_t index);
+  bool is_seed(std::size_t index) const { return seed_[index] != 0; }
+  std::size_t propagate(const std::function<bool()>& done);
+  void drop_outdated_entries();
+  bool line_of_sight_to_goal(const CellIndex& cell) const;
+  Eigen::Vector2d gradient_at(const Eigen::Vector2d& p_cells) const;
+
+  GridGeometry geometry_;
+  EStarOptions options_;
+  std::optional<Eigen::Vector2d> goal_world_m_;
+  std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint8_t> seed_;
+  std::vector<double> value_;
+  std::vector<double> rhs_;
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
+};
+
+}  // namespace formation
