@@ -1,0 +1,97 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formation/planning/rolling_window.h"
+
+namespace formation {
+
+/// D* Lite (Koenig and Likhachev, 2002) on an 8-connected grid inside a rolling window.
+///
+/// Costs: a move to a side neighbour costs one cell size, to a diagonal one 1.4142 cell
+/// sizes [m]; a move into a blocked cell or out of the window is impossible, and a diagonal
+/// move may not cut the corner of a blocked cell. Costs are kept as integers (10000 and
+/// 14142 units a move): with floating-point costs, keys that tie exactly in theory differ
+/// by an ulp depending on the order of the sums, the queue then stops a plan one cell
+/// early, and the repaired cost drifts from a fresh search's. The search runs from the goal, so the
+/// robot (the start) may move and cells may change between plans: each plan repairs only
+/// what the changes affect. The window may move too: cells that leave it become
+/// impassable and cells that enter it become passable, both as ordinary cell changes.
+class DStarLite {
+ public:
+  /// `blocked(world_cell)` tells whether a cell inside the window is blocked.
+  DStarLite(const RollingWindow& window, std::function<bool(const CellIndex&)> blocked);
+
+  /// Restarts the search towards `goal` (a world cell inside the window).
+  void set_goal(const CellIndex& goal);
+  const std::optional<CellIndex>& goal() const { return goal_; }
+
+  /// Tells the search that these cells changed (their blocked state flipped, or they
+  /// entered or left the window). The window passed at construction must already show
+  /// its new position.
+  void cells_changed(const std::vector<CellIndex>& cells);
+  /// The window moved: `entered` are the cells that came in (fresh state).
+  void window_moved(const std::vector<CellIndex>& entered);
+
+  /// Plans from `start` (inside the window) to the goal. Returns the cost of the path [m],
+  /// +inf when there is none. Returns the cells expanded in `expanded` if given.
+  double plan(const CellIndex& start, std::size_t* expanded = nullptr);
+
+  /// The path from the start of the last plan to the goal, cell centres in world [m];
+  /// empty when there is none.
+  std::vector<Eigen::Vector2d> path() const;
+
+  /// g of a cell: its cost-to-goal as far as the search knows [m].
+  double cost_to_goal(const CellIndex& cell) const;
+
+ private:
+ public:
+  /// Integer path cost: kSideCost per side move, kDiagonalCost per diagonal move.
+  using Cost = std::int64_t;
+  static constexpr Cost kSideCost = 10000;
+  static constexpr Cost kDiagonalCost = 14142;
+  static constexpr Cost kInfiniteCost = std::numeric_limits<Cost>::max() / 4;
+
+ private:
+  struct Key {
+    Cost primary;
+    Cost secondary;
+    bool operator<(const Key& o) const { return primary < o.primary || (primary == o.primary && secondary < o.secondary); }
+    bool operator==(const Key& o) const { return primary == o.primary && secondary == o.secondary; }
+  };
+  struct Entry {
+    Key key;
+    std::uint32_t slot;
+    bool operator>(const Entry& o) const { return o.key < key || (key == o.key && slot > o.slot); }
+  };
+
+  Cost heuristic(const CellIndex& a, const CellIndex& b) const;
+  Key calculate_key(const CellIndex& c) const;
+  Cost edge_cost(const CellIndex& from, const CellIndex& to) const;
+  double to_metres(Cost cost) const;
+  void update_vertex(const CellIndex& c);
+  void push(const CellIndex& c);
+  void reset_slot(std::size_t slot);
+  CellIndex world_cell_of_slot(std::size_t slot) const;
+  std::vector<CellIndex> neighbours(const CellIndex& c) const;
+
+  const RollingWindow& window_;
+  std::function<bool(const CellIndex&)> blocked_;
+  std::optional<CellIndex> goal_;
+  std::optional<CellIndex> last_start_;
+  CellIndex start_;
+  Cost km_ = 0;
+  std::vector<Cost> g_;
+  std::vector<Cost> rhs_;
+  std::vector<Key> queued_key_;  // key of the live queue entry; primary = -1 when none
+  std::vector<Entry> heap_;
+};
+
+}  // namespace formation

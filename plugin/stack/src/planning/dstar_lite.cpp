@@ -1,0 +1,211 @@
+#include "formation/planning/dstar_lite.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace formation {
+namespace {
+
+constexpr DStarLite::Cost kNotQueued = -1;
+constexpr DStarLite::Cost kInf = DStarLite::kInfiniteCost;
+
+// Addition that keeps infinity infinite.
+DStarLite::Cost add(DStarLite::Cost a, DStarLite::Cost b) { return (a >= kInf || b >= kInf) ? kInf : a + b; }
+
+}  // namespace
+
+DStarLite::DStarLite(const RollingWindow& window, std::function<bool(const CellIndex&)> blocked)
+    : window_(window),
+      blocked_(std::move(blocked)),
+      g_(window.slot_count(), kInf),
+      rhs_(window.slot_count(), kInf),
+      queued_key_(window.slot_count(), Key{kNotQueued, kNotQueued}) {}
+
+double DStarLite::to_metres(Cost cost) const {
+  if (cost >= kInf) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(cost) * window_.resolution_m() / static_cast<double>(kSideCost);
+}
+
+CellIndex DStarLite::world_cell_of_slot(std::size_t slot) const {
+  const int n = window_.size();
+  const int sx = static_cast<int>(slot % static_cast<std::size_t>(n));
+  const int sy = static_cast<int>(slot / static_cast<std::size_t>(n));
+  const auto unwrap = [n](int s, int min) { return min + (((s - min) % n) + n) % n; };
+  return {unwrap(sx, window_.min_cell().x), unwrap(sy, window_.min_cell().y)};
+}
+
+DStarLite::Cost DStarLite::heuristic(const CellIndex& a, const CellIndex& b) const {
+  // Octile distance with the integer costs: admissible and consistent.
+  const Cost dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+  return kSideCost * std::max(dx, dy) + (kDiagonalCost - kSideCost) * std::min(dx, dy);
+}
+
+DStarLite::Key DStarLite::calculate_key(const CellIndex& c) const {
+  const std::size_t s = window_.slot(c);
+  const Cost m = std::min(g_[s], rhs_[s]);
+  return {add(add(m, heuristic(start_, c)), km_), m};
+}
+
+DStarLite::Cost DStarLite::edge_cost(const CellIndex& from, const CellIndex& to) const {
+  if (!window_.contains(to) || !window_.contains(from) || blocked_(to) || blocked_(from)) return kInf;
+  const int dx = to.x - from.x, dy = to.y - from.y;
+  if (dx != 0 && dy != 0) {
+    if (blocked_({from.x + dx, from.y}) || blocked_({from.x, from.y + dy})) return kInf;
+    return kDiagonalCost;
+  }
+  return kSideCost;
+}
+
+std::vector<CellIndex> DStarLite::neighbours(const CellIndex& c) const {
+  std::vector<CellIndex> out;
+  out.reserve(8);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const CellIndex n{c.x + dx, c.y + dy};
+      if (window_.contains(n)) out.push_back(n);
+    }
+  }
+  return out;
+}
+
+void DStarLite::push(const CellIndex& c) {
+  const Key key = calculate_key(c);
+  const std::size_t s = window_.slot(c);
+  queued_key_[s] = key;
+  heap_.push_back({key, static_cast<std::uint32_t>(s)});
+  std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+}
+
+void DStarLite::update_vertex(const CellIndex& c) {
+  const std::size_t s = window_.slot(c);
+  if (!goal_ || c != *goal_) {
+    Cost best = kInf;
+    if (!blocked_(c)) {
+      for (const CellIndex& n : neighbours(c)) best = std::min(best, add(edge_cost(c, n), g_[window_.slot(n)]));
+    }
+    rhs_[s] = best;
+  }
+  queued_key_[s] = Key{kNotQueued, kNotQueued};  // any queued entry is now outdated
+  if (g_[s] != rhs_[s]) push(c);
+}
+
+void DStarLite::reset_slot(std::size_t slot) {
+  g_[slot] = kInf;
+  rhs_[slot] = kInf;
+  queued_key_[slot] = Key{kNotQueued, kNotQueued};
+}
+
+void DStarLite::set_goal(const CellIndex& goal) {
+  std::fill(g_.begin(), g_.end(), kInf);
+  std::fill(rhs_.begin(), rhs_.end(), kInf);
+  std::fill(queued_key_.begin(), queued_key_.end(), Key{kNotQueued, kNotQueued});
+  heap_.clear();
+  km_ = 0;
+  last_start_.reset();
+  goal_ = goal;
+  start_ = goal;
+  rhs_[window_.slot(goal)] = 0;
+  push(goal);
+}
+
+void DStarLite::cells_changed(const std::vector<CellIndex>& cells) {
+  if (!goal_) return;
+  for (const CellIndex& c : cells) {
+    if (!window_.contains(c)) continue;
+    update_vertex(c);
+    for (const CellIndex& n : neighbours(c)) update_vertex(n);
+  }
+}
+
+void DStarLite::window_moved(const std::vector<CellIndex>& entered) {
+  for (const CellIndex& c : entered) reset_slot(window_.slot(c));
+  if (!goal_) return;
+  if (!window_.contains(*goal_)) {
+    goal_.reset();
+    heap_.clear();
+    return;
+  }
+  // The cells that entered are new vertices, and the cells along the window's edge lost
+  // the neighbours that left: both get their lookahead recomputed.
+  cells_changed(entered);
+  const CellIndex min = window_.min_cell();
+  const int n = window_.size();
+  for (int k = 0; k < n; ++k) {
+    update_vertex({min.x + k, min.y});
+    update_vertex({min.x + k, min.y + n - 1});
+    update_vertex({min.x, min.y + k});
+    update_vertex({min.x + n - 1, min.y + k});
+  }
+}
+
+double DStarLite::plan(const CellIndex& start, std::size_t* expanded) {
+  std::size_t count = 0;
+  if (!goal_ || !window_.contains(start)) {
+    if (expanded) *expanded = 0;
+    return std::numeric_limits<double>::infinity();
+  }
+  if (last_start_) km_ += heuristic(*last_start_, start);
+  last_start_ = start;
+  start_ = start;
+  const std::size_t start_slot = window_.slot(start);
+  while (!heap_.empty()) {
+    const Entry top = heap_.front();
+    // Outdated entries (the cell was updated since) are dropped as they surface.
+    if (!(queued_key_[top.slot] == top.key)) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      heap_.pop_back();
+      continue;
+    }
+    if (!(top.key < calculate_key(start)) && rhs_[start_slot] == g_[start_slot]) break;
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+    heap_.pop_back();
+    queued_key_[top.slot] = Key{kNotQueued, kNotQueued};
+    const CellIndex u = world_cell_of_slot(top.slot);
+    const Key new_key = calculate_key(u);
+    ++count;
+    if (top.key < new_key) {
+      push(u);
+    } else if (g_[top.slot] > rhs_[top.slot]) {
+      g_[top.slot] = rhs_[top.slot];
+      for (const CellIndex& n : neighbours(u)) update_vertex(n);
+    } else {
+      g_[top.slot] = kInf;
+      update_vertex(u);
+      for (const CellIndex& n : neighbours(u)) update_vertex(n);
+    }
+  }
+  if (expanded) *expanded = count;
+  return to_metres(rhs_[start_slot]);
+}
+
+std::vector<Eigen::Vector2d> DStarLite::path() const {
+  std::vector<Eigen::Vector2d> out;
+  if (!goal_ || !last_start_ || !window_.contains(start_)) return out;
+  CellIndex c = start_;
+  if (rhs_[window_.slot(c)] >= kInf) return out;
+  out.push_back(window_.centre_of(c));
+  const std::size_t limit = window_.slot_count();
+  while (c != *goal_ && out.size() <= limit) {
+    CellIndex best = c;
+    Cost best_cost = kInf;
+    for (const CellIndex& n : neighbours(c)) {
+      const Cost cost = add(edge_cost(c, n), g_[window_.slot(n)]);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = n;
+      }
+    }
+    if (best == c || best_cost >= kInf) return {};
+    c = best;
+    out.push_back(window_.centre_of(c));
+  }
+  return out;
+}
+
+double DStarLite::cost_to_goal(const CellIndex& cell) const {
+  return window_.contains(cell) ? to_metres(g_[window_.slot(cell)]) : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace formation
