@@ -27,7 +27,14 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(outlier_filter_test PRIVATE ${PCL_LIBRARIES})
   formation_test(control_test unit/control/formation_controller_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)
-  formation_test(closed_loop_test integration/closed_loop_test.cpp)
+  formation_test(planning_test
+    unit/planning/estar_planner_test.cpp
+    unit/planning/dstar_lite_test.cpp
+    unit/planning/nearness_diagram_test.cpp
+    unit/planning/planner_reactor_test.cpp)
+  formation_test(closed_loop_test
+    integration/closed_loop_test.cpp
+    integration/leader_navigation_test.cpp)
 
   # cmake --install gives another project a working find_package(FormationStack).
   add_test(NAME InstallAndConsume

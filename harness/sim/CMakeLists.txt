@@ -1,6 +1,7 @@
 # Simulation core shared by the harness, the demo and the tests.
 add_library(harness_sim STATIC
   src/segment_world.cpp
+  src/corridor_with_door.cpp
   src/kinematic_formation_run.cpp
   src/narrowing_corridor.cpp
   src/unicycle.cpp)

@@ -4,6 +4,7 @@ add_library(formation_stack SHARED
   src/config/load_formation_config.cpp
   src/control/control_diagnostics.cpp
   src/control/formation_controller.cpp
+  src/control/leader_attraction.cpp
   src/control/straight_line_attraction.cpp
   src/environment/environment_force.cpp
   src/environment/outlier_filter.cpp
@@ -11,6 +12,13 @@ add_library(formation_stack SHARED
   src/environment/scan_points.cpp
   src/environment/split_and_merge.cpp
   src/motion/motion_generator.cpp
+  src/planning/dstar_lite.cpp
+  src/planning/estar_planner.cpp
+  src/planning/global_obstacle_map.cpp
+  src/planning/inflated_obstacles.cpp
+  src/planning/local_obstacle_map.cpp
+  src/planning/nearness_diagram.cpp
+  src/planning/planner_reactor.cpp
   src/structure/formation_spec.cpp
   src/structure/spring_damper.cpp
 )

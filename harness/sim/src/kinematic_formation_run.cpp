@@ -10,8 +10,13 @@ namespace harness {
 KinematicFormationRun::KinematicFormationRun(const formation::FormationConfig& config,
                                              SegmentWorld world, const LaserSpec& laser,
                                              const formation::Pose2& T_world_leader,
-                                             const Eigen::Vector2d& goal_world_m)
-    : config_(config), world_(std::move(world)), laser_(laser), attraction_(config.attraction) {
+                                             const Eigen::Vector2d& goal_world_m,
+                                             std::unique_ptr<formation::LeaderAttraction> attraction)
+    : config_(config),
+      world_(std::move(world)),
+      laser_(laser),
+      attraction_(attraction ? std::move(attraction)
+                             : std::make_unique<formation::StraightLineAttraction>(config.attraction)) {
   if (config_.shape_offsets_leader_m.empty()) {
     throw std::invalid_argument("KinematicFormationRun needs a formation config with a shape");
   }
@@ -24,7 +29,7 @@ KinematicFormationRun::KinematicFormationRun(const formation::FormationConfig& c
     states_.push_back(state);
   }
   outputs_.resize(count);
-  attraction_.set_goal(goal_world_m);
+  attraction_->set_goal(goal_world_m);
 }
 
 void KinematicFormationRun::step() {
@@ -41,7 +46,7 @@ void KinematicFormationRun::step() {
     input.scan = &scans[k];
     input.attraction = formation::Attraction{};
     if (k == config_.formation.leader) {
-      input.attraction = attraction_.compute(states_[k], &scans[k], now_s_);
+      input.attraction = attraction_->compute(states_[k], &scans[k], now_s_);
       leader_status_ = input.attraction.status;
     }
     controllers_[k].step(input, &outputs_[k]);

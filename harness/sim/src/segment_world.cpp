@@ -11,6 +11,10 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() 
 
 }  // namespace
 
+std::vector<Wall> block_walls(double x0, double y0, double x1, double y1) {
+  return {{{x0, y0}, {x1, y0}}, {{x1, y0}, {x1, y1}}, {{x1, y1}, {x0, y1}}, {{x0, y1}, {x0, y0}}};
+}
+
 double SegmentWorld::ray_distance_m(const Eigen::Vector2d& origin_world_m,
                                     const Eigen::Vector2d& direction_world) const {
   double nearest = std::numeric_limits<double>::infinity();
@@ -55,6 +59,21 @@ formation::LaserScan SegmentWorld::scan(const formation::Pose2& T_world_robot, c
     scan.ranges_m[k] = std::min(distance, laser.max_range_m);
   }
   return scan;
+}
+
+formation::OccupancyGrid SegmentWorld::rasterise(const formation::GridGeometry& geometry) const {
+  formation::OccupancyGrid grid(geometry);
+  // Walk each wall in steps of a tenth of a cell: every cell it enters is marked.
+  const double step = 0.1 * geometry.resolution_m;
+  for (const Wall& wall : walls_) {
+    const Eigen::Vector2d edge = wall.end_world_m - wall.start_world_m;
+    const int steps = std::max(1, static_cast<int>(std::ceil(edge.norm() / step)));
+    for (int k = 0; k <= steps; ++k) {
+      const formation::CellIndex c = geometry.cell_of(wall.start_world_m + edge * (static_cast<double>(k) / steps));
+      if (geometry.contains(c)) grid.set_occupied(c, true);
+    }
+  }
+  return grid;
 }
 
 }  // namespace harness

@@ -10,6 +10,7 @@ const char* to_string(SafeStopReason reason) {
     case SafeStopReason::kScanStale: return "scan_stale";
     case SafeStopReason::kTeammateStale: return "teammate_stale";
     case SafeStopReason::kNoFreshLink: return "no_fresh_link";
+    case SafeStopReason::kPlannerStop: return "planner_stop";
   }
   return "unknown";
 }

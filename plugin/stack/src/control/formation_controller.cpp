@@ -102,12 +102,14 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
 
   // SD_i (eq. 1). Under kDropLinks with a stale leader the torsional links have no
   // reference direction and are dropped with the leader's links.
+  // Under kLeaderHeading the leader feels no torsional force: the angles are measured in
+  // its own frame, so its turning is its choice, not a deformation for the structure to
+  // resist (a torsional reaction on the leader held it against every turn with up to the
+  // link bound, more than its turning force). Its linear links still drag it.
   std::optional<double> reference_heading_rad;
   if (spec.angle_reference == AngleReference::kWorld) {
     reference_heading_rad = 0.0;
-  } else if (is_leader()) {
-    reference_heading_rad = T_world_robot.heading_rad;
-  } else if (leader_fresh) {
+  } else if (leader_fresh && !is_leader()) {
     reference_heading_rad = input.team[spec.leader]->T_world_robot.heading_rad;
   }
   compute_structure_force(spec, config_.gains, self_, endpoints_, reference_heading_rad,
@@ -115,8 +117,13 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
 
   Eigen::Vector2d total_world_N = diag.structure.total_world_N;
   if (is_leader()) {
-    // F_L = G_L + SD_L (eq. 6).
+    // F_L = G_L + SD_L (eq. 6). A planner that cannot go on stops the leader outright:
+    // G_L = 0 alone would leave it drifting on its followers' springs.
     diag.attraction = input.attraction;
+    if (requires_stop(input.attraction.status)) {
+      brake(SafeStopReason::kPlannerStop, out);
+      return;
+    }
     total_world_N += input.attraction.force_world_N;
   } else {
     // F_i = SD_i + D_i + E_i (eq. 5). Without recent obstacle data a follower must not move.

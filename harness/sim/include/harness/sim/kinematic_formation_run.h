@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -18,10 +19,12 @@ namespace harness {
 class KinematicFormationRun {
  public:
   /// Places the formation in its rest shape with the leader at `T_world_leader`; the
-  /// leader drives towards `goal_world_m` with a straight-line attraction.
+  /// leader drives towards `goal_world_m` with `attraction` (by default a straight-line
+  /// attraction built from the config).
   KinematicFormationRun(const formation::FormationConfig& config, SegmentWorld world,
                         const LaserSpec& laser, const formation::Pose2& T_world_leader,
-                        const Eigen::Vector2d& goal_world_m);
+                        const Eigen::Vector2d& goal_world_m,
+                        std::unique_ptr<formation::LeaderAttraction> attraction = nullptr);
 
   /// Runs one control period for every robot (in index order) and integrates the motion.
   void step();
@@ -31,6 +34,7 @@ class KinematicFormationRun {
   const formation::ControlOutput& last_output(formation::RobotIndex robot) const { return outputs_[robot]; }
   formation::AttractionStatus leader_status() const { return leader_status_; }
   const SegmentWorld& world() const { return world_; }
+  const formation::LeaderAttraction& attraction() const { return *attraction_; }
 
   /// RMS over robots of the distance between each robot and where the rest shape, placed
   /// at the leader's current pose, puts it [m].
@@ -41,7 +45,7 @@ class KinematicFormationRun {
   SegmentWorld world_;
   LaserSpec laser_;
   std::vector<formation::FormationController> controllers_;
-  formation::StraightLineAttraction attraction_;
+  std::unique_ptr<formation::LeaderAttraction> attraction_;
   std::vector<formation::RobotState> states_;
   std::vector<formation::ControlOutput> outputs_;
   formation::AttractionStatus leader_status_ = formation::AttractionStatus::kNoGoal;

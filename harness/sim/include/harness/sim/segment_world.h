@@ -6,6 +6,7 @@
 
 #include "formation/common/laser_scan.h"
 #include "formation/common/pose2.h"
+#include "formation/planning/occupancy_grid.h"
 
 namespace harness {
 
@@ -14,6 +15,10 @@ struct Wall {
   Eigen::Vector2d start_world_m;
   Eigen::Vector2d end_world_m;
 };
+
+/// The four walls of a solid axis-aligned block [x0, x1] x [y0, y1] [m], so that a wall
+/// has thickness and a laser sees the faces of a doorway's jambs.
+std::vector<Wall> block_walls(double x0, double y0, double x1, double y1);
 
 /// A laser's geometry and noise, as a SICK LMS200 is configured.
 struct LaserSpec {
@@ -46,6 +51,9 @@ class SegmentWorld {
   /// `stamp_s`. Beams that hit nothing within max range read max_range_m (no return).
   formation::LaserScan scan(const formation::Pose2& T_world_robot, const LaserSpec& laser,
                             double stamp_s) const;
+
+  /// An occupancy grid of `geometry` in which every cell a wall passes through is occupied.
+  formation::OccupancyGrid rasterise(const formation::GridGeometry& geometry) const;
 
  private:
   std::vector<Wall> walls_;

@@ -20,6 +20,7 @@ enum class SafeStopReason {
   kScanStale,        ///< follower whose newest scan is older than scan_timeout_s
   kTeammateStale,    ///< a linked teammate is stale or missing (policy kBrake)
   kNoFreshLink,      ///< no linked teammate is fresh (policy kDropLinks)
+  kPlannerStop,      ///< leader whose attraction source asked to stop (see requires_stop)
 };
 
 /// Short stable name of a reason, for logs and reports ("teammate_stale", ...).

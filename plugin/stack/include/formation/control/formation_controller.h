@@ -42,7 +42,9 @@ struct ControlOutput {
 /// pipeline. Leader: F_L = G_L + SD_L (eq. 6). The total is saturated, rotated into the
 /// robot frame and handed to the motion generator, whose command is the output.
 ///
-/// Safe behaviour (documented choice): when the robot's own state is not finite, when a
+/// Safe behaviour (documented choice): when the leader's attraction source reports a
+/// status that requires_stop() (goal unreachable, stuck, no scan, ...), when the robot's
+/// own state is not finite, when a
 /// follower has no scan younger than scan_timeout_s, or when a linked teammate's state is
 /// older than teammate_timeout_s (policy kBrake; under kDropLinks only when no linked
 /// teammate is fresh), the robot brakes to a stop at its acceleration limits and reports

@@ -9,10 +9,21 @@ namespace formation {
 
 /// What a leader attraction source reports each cycle.
 enum class AttractionStatus {
-  kNoGoal,       ///< no goal set: G_L = 0
-  kDriving,      ///< moving towards the goal
-  kGoalReached,  ///< within the goal tolerance: G_L = 0
+  kNoGoal,           ///< no goal set: G_L = 0
+  kDriving,          ///< moving towards the goal
+  kGoalReached,      ///< within the goal tolerance: G_L = 0
+  kGoalOutsideMap,   ///< the goal lies outside the planner's map: stop
+  kGoalInObstacle,   ///< the goal lies in an (inflated) obstacle: stop
+  kGoalUnreachable,  ///< no obstacle-free path leads to the goal: stop
+  kNoScan,           ///< no usable scan (none, empty, or no valid reading): stop
+  kStuck,            ///< no progress for the stuck time: stop
 };
+
+/// Short stable name of a status, for logs and reports ("goal_reached", ...).
+const char* to_string(AttractionStatus status);
+
+/// True for the statuses that must stop the leader rather than only remove G_L.
+bool requires_stop(AttractionStatus status);
 
 /// G_L for one cycle, in world [N], and the source's status.
 struct Attraction {

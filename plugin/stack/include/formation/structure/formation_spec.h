@@ -33,8 +33,10 @@ struct TorsionalLink {
 /// Open point of the paper, decided here: kLeaderHeading (the default) measures theta_ab
 /// from the leader's heading, so the rest shape turns with the leader as the formation
 /// follows its path, and shapes given as offsets in the leader's frame map directly to
-/// rest angles. kWorld measures from the world x axis, for formations that must keep a
-/// fixed orientation in the world whatever the leader does.
+/// rest angles. Under it the torsional links act on the followers only: the leader turns
+/// the reference frame itself, and is not held back by it. kWorld measures from the world
+/// x axis, for formations that must keep a fixed orientation in the world whatever the
+/// leader does; there the torsional links act on both ends.
 enum class AngleReference { kLeaderHeading, kWorld };
 
 /// The virtual structure: robots, the leader, and the links of matrices A and B.

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "formation/common/laser_scan.h"
+#include "formation/common/pose2.h"
+#include "formation/planning/inflated_obstacles.h"
+#include "formation/planning/occupancy_grid.h"
+
+namespace formation {
+
+/// The global planner's map: the prior map's obstacles, which stay, plus what the
+/// leader's scans show, which may come and go, grown by the inflation radius.
+///
+/// Scan evidence is a per-cell score: a return in a cell adds one (up to 3), a beam
+/// crossing it subtracts one (down to 0); a cell becomes an obstacle at 2 and stops being
+/// one at 0, so one spurious reading or one missed return changes nothing. Returns in a
+/// cell next to a prior obstacle are taken as that obstacle and add nothing.
+class GlobalObstacleMap {
+ public:
+  GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m);
+
+  const GridGeometry& geometry() const { return inflated_.geometry(); }
+  bool blocked(const CellIndex& c) const { return inflated_.blocked(c); }
+  bool prior_obstacle(const CellIndex& c) const { return prior_.occupied(c); }
+
+  /// The cells whose blocked state the prior map sets, to seed a planner.
+  std::vector<CellIndex> blocked_cells() const;
+
+  /// Integrates a scan taken at T_world_robot; appends the cells whose blocked state
+  /// flipped to `flipped`.
+  void integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped);
+
+ private:
+  void add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* flipped);
+
+  OccupancyGrid prior_;
+  InflatedObstacles inflated_;
+  std::vector<std::int8_t> score_;
+};
+
+}  // namespace formation

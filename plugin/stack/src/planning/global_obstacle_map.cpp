@@ -1,0 +1,84 @@
+#include "formation/planning/global_obstacle_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace formation {
+namespace {
+
+constexpr int kMaxScore = 3;
+constexpr int kObstacleScore = 2;
+
+}  // namespace
+
+GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m)
+    : prior_(prior), inflated_(prior.geometry(), inflation_radius_m), score_(prior.geometry().cell_count(), 0) {
+  std::vector<CellIndex> ignored;
+  const GridGeometry& g = prior.geometry();
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (prior.occupied({x, y})) inflated_.set_occupied({x, y}, true, &ignored);
+    }
+  }
+}
+
+std::vector<CellIndex> GlobalObstacleMap::blocked_cells() const {
+  std::vector<CellIndex> cells;
+  const GridGeometry& g = geometry();
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (inflated_.blocked({x, y})) cells.push_back({x, y});
+    }
+  }
+  return cells;
+}
+
+void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* flipped) {
+  const GridGeometry& g = geometry();
+  if (!g.contains(c) || prior_.occupied(c)) return;
+  if (delta > 0) {
+    // A return next to a known wall is that wall, seen across a cell boundary.
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellIndex n{c.x + dx, c.y + dy};
+        if (g.contains(n) && prior_.occupied(n)) return;
+      }
+    }
+  }
+  std::int8_t& score = score_[g.linear(c)];
+  const int updated = std::clamp(score + delta, 0, kMaxScore);
+  if (updated == score) return;
+  score = static_cast<std::int8_t>(updated);
+  if (updated >= kObstacleScore && !inflated_.occupied(c)) inflated_.set_occupied(c, true, flipped);
+  if (updated == 0 && inflated_.occupied(c)) inflated_.set_occupied(c, false, flipped);
+}
+
+void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped) {
+  const GridGeometry& g = geometry();
+  const Pose2 T_world_sensor = T_world_robot.compose(scan.T_robot_sensor);
+  const Eigen::Vector2d origin = T_world_sensor.translation_m;
+  const double step_m = 0.5 * g.resolution_m;
+  for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
+    const double range = scan.ranges_m[k];
+    if (!std::isfinite(range) || range < scan.min_range_m || range < 0.0) continue;
+    const double angle = T_world_sensor.heading_rad + scan.beam_angle_rad(k);
+    if (!std::isfinite(angle)) continue;
+    const bool is_return = range < scan.max_range_m;
+    const double length = is_return ? range : scan.max_range_m;
+    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+    const CellIndex hit_cell = g.cell_of(origin + length * direction);
+    // Cells the beam crossed, up to a cell short of the return, lose evidence.
+    const double clear_until = length - (is_return ? g.resolution_m : 0.0);
+    CellIndex last{std::numeric_limits<int>::min(), 0};
+    for (double s = 0.0; s < clear_until; s += step_m) {
+      const CellIndex c = g.cell_of(origin + s * direction);
+      if (c == last || c == hit_cell) continue;
+      last = c;
+      add_evidence(c, -1, flipped);
+    }
+    if (is_return) add_evidence(hit_cell, +1, flipped);
+  }
+}
+
+}  // namespace formation

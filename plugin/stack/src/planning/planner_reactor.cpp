@@ -1,0 +1,208 @@
+#include "formation/planning/planner_reactor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "formation/common/saturation.h"
+
+namespace formation {
+
+PlannerReactor::PlannerReactor(const OccupancyGrid& prior_map, const PlannerReactorOptions& options)
+    : options_(options),
+      global_map_(prior_map, options.global_inflation_radius_m),
+      estar_(prior_map.geometry(), options.estar),
+      local_map_(options.local_window_cells, options.local_resolution_m, options.local_inflation_radius_m),
+      dstar_(local_map_.window(), [this](const CellIndex& c) { return local_map_.blocked(c); }),
+      nd_(options.nd) {
+  for (const CellIndex& c : global_map_.blocked_cells()) estar_.set_blocked(c, true);
+}
+
+void PlannerReactor::set_goal(const Eigen::Vector2d& goal_world_m) {
+  goal_world_m_ = goal_world_m;
+  goal_error_.reset();
+  progress_anchor_s_.reset();
+  status_ = PlannerStatus{};
+  const GridGeometry& g = global_map_.geometry();
+  const CellIndex cell = g.cell_of(goal_world_m);
+  if (!goal_world_m.allFinite() || !g.contains(cell)) {
+    goal_error_ = AttractionStatus::kGoalOutsideMap;
+    return;
+  }
+  if (global_map_.blocked(cell)) {
+    goal_error_ = AttractionStatus::kGoalInObstacle;
+    return;
+  }
+  estar_.set_goal(goal_world_m);
+  window_placed_ = false;  // the local goal is chosen once the window is placed
+}
+
+void PlannerReactor::clear_goal() {
+  goal_world_m_.reset();
+  goal_error_.reset();
+  status_ = PlannerStatus{};
+}
+
+Attraction PlannerReactor::stop(AttractionStatus status) {
+  status_.status = status;
+  Attraction attraction;
+  attraction.status = status;
+  return attraction;
+}
+
+// The local goal: the last point of the global path inside the window shrunk by the
+// margin, moved back along the path to a cell the local map leaves free.
+void PlannerReactor::update_local_goal(const Eigen::Vector2d& leader_world_m) {
+  const RollingWindow& window = local_map_.window();
+  const double r = window.resolution_m();
+  const Eigen::Vector2d low = r * Eigen::Vector2d(window.min_cell().x, window.min_cell().y) +
+                              Eigen::Vector2d::Constant(options_.local_goal_margin_m);
+  const Eigen::Vector2d high = low + Eigen::Vector2d::Constant(window.size() * r - 2.0 * options_.local_goal_margin_m);
+  const auto inside = [&](const Eigen::Vector2d& p) {
+    return p.x() >= low.x() && p.y() >= low.y() && p.x() <= high.x() && p.y() <= high.y();
+  };
+  const std::vector<Eigen::Vector2d>& path = status_.global_path;
+  std::size_t last = 0;
+  while (last + 1 < path.size() && inside(path[last + 1])) ++last;
+  std::optional<Eigen::Vector2d> candidate;
+  for (std::size_t k = last + 1; k-- > 0;) {
+    if (!local_map_.blocked(window.cell_of(path[k])) || k == 0) {
+      candidate = path[k];
+      break;
+    }
+  }
+  if (!candidate) return;
+  const bool keep = status_.local_goal && dstar_.goal() && window.contains(*dstar_.goal()) &&
+                    (*candidate - *status_.local_goal).norm() <= options_.local_goal_shift_m &&
+                    (*status_.local_goal - leader_world_m).norm() > options_.lookahead_m;
+  if (keep) return;
+  status_.local_goal = candidate;
+  dstar_.set_goal(window.cell_of(*candidate));
+}
+
+Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* scan, double now_s) {
+  if (!goal_world_m_) return stop(AttractionStatus::kNoGoal);
+  if (goal_error_) return stop(*goal_error_);
+  const Pose2& T_world_leader = leader.T_world_robot;
+  const Eigen::Vector2d p = T_world_leader.translation_m;
+
+  if ((p - *goal_world_m_).norm() <= options_.goal_tolerance_m) {
+    progress_anchor_s_.reset();
+    status_.global_path.clear();
+    status_.local_path.clear();
+    return stop(AttractionStatus::kGoalReached);
+  }
+
+  // The scan: without a valid reading there is nothing to avoid obstacles with.
+  if (scan == nullptr) return stop(AttractionStatus::kNoScan);
+  extract_scan_points(*scan, options_.nd.max_range_m, &scan_points_);
+  const bool any_reading = std::any_of(scan->ranges_m.begin(), scan->ranges_m.end(), [&](double r) {
+    return std::isfinite(r) && r >= scan->min_range_m && r >= 0.0;
+  });
+  if (!any_reading) return stop(AttractionStatus::kNoScan);
+
+  // Global level: what the scan shows goes into the map; E* repairs only what changed.
+  flipped_.clear();
+  global_map_.integrate(*scan, T_world_leader, &flipped_);
+  const GridGeometry& g = global_map_.geometry();
+  bool path_blocked = false;
+  for (const CellIndex& c : flipped_) {
+    estar_.set_blocked(c, global_map_.blocked(c));
+    if (!global_map_.blocked(c)) continue;
+    for (const Eigen::Vector2d& q : status_.global_path) {
+      const CellIndex on_path = g.cell_of(q);
+      path_blocked |= std::abs(on_path.x - c.x) <= 1 && std::abs(on_path.y - c.y) <= 1;
+    }
+  }
+  if (path_blocked && status_.plan_valid) ++status_.replans;
+  if (!g.contains(g.cell_of(p))) return stop(AttractionStatus::kGoalUnreachable);
+  if (global_map_.blocked(g.cell_of(*goal_world_m_))) {
+    status_.plan_valid = false;
+    return stop(AttractionStatus::kGoalInObstacle);
+  }
+  // A leader inside an obstacle's inflated margin plans from the best free cell beside it.
+  Eigen::Vector2d plan_start = p;
+  const CellIndex leader_cell = g.cell_of(p);
+  if (global_map_.blocked(leader_cell)) {
+    estar_.repair_all();
+    double best = std::numeric_limits<double>::infinity();
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const CellIndex c{leader_cell.x + dx, leader_cell.y + dy};
+        if (g.contains(c) && estar_.value(c) < best) {
+          best = estar_.value(c);
+          plan_start = g.centre_of(c);
+        }
+      }
+    }
+  }
+  status_.estar_cells_expanded = estar_.repair_until(plan_start);
+  status_.global_path = estar_.extract_path(plan_start);
+  status_.plan_valid = !status_.global_path.empty();
+  if (!status_.plan_valid) return stop(AttractionStatus::kGoalUnreachable);
+
+  // Stuck: no progress of stuck_distance_m within stuck_time_s.
+  if (!progress_anchor_s_ || (p - progress_anchor_m_).norm() >= options_.stuck_distance_m) {
+    progress_anchor_m_ = p;
+    progress_anchor_s_ = now_s;
+  } else if (now_s - *progress_anchor_s_ > options_.stuck_time_s) {
+    return stop(AttractionStatus::kStuck);
+  }
+
+  // Local level: the window follows the leader; D* Lite repairs after the scan.
+  const RollingWindow& window = local_map_.window();
+  const Eigen::Vector2d window_centre =
+      window.resolution_m() * (Eigen::Vector2d(window.min_cell().x, window.min_cell().y) +
+                               Eigen::Vector2d::Constant(0.5 * window.size()));
+  flipped_.clear();
+  entered_.clear();
+  if (!window_placed_ || (p - window_centre).norm() > options_.recentre_distance_m) {
+    local_map_.move_to(window.min_cell_centred_on(p), &flipped_, &entered_);
+    if (!window_placed_) status_.local_goal.reset();
+    window_placed_ = true;
+    dstar_.window_moved(entered_);
+  }
+  local_map_.integrate(*scan, T_world_leader, &flipped_);
+  dstar_.cells_changed(flipped_);
+  update_local_goal(p);
+  status_.local_path.clear();
+  if (status_.local_goal) {
+    const double cost = dstar_.plan(window.cell_of(p), &status_.dstar_cells_expanded);
+    if (std::isfinite(cost)) status_.local_path = dstar_.path();
+  }
+
+  // The reactive step aims at the point of the local path one lookahead ahead (the
+  // global path when the local level found none: the leader may be inside an inflated
+  // zone, where ND still keeps it off the obstacles).
+  const std::vector<Eigen::Vector2d>& path = status_.local_path.empty() ? status_.global_path : status_.local_path;
+  Eigen::Vector2d target = path.back();
+  for (const Eigen::Vector2d& q : path) {
+    if ((q - p).norm() >= options_.lookahead_m) {
+      target = q;
+      break;
+    }
+  }
+  status_.nd_target = target;
+  status_.nd = nd_.step(scan_points_.points_robot_m, T_world_leader.inverse_transform_point(target));
+  if (status_.nd.situation == NdSituation::kNoWay) {
+    status_.status = AttractionStatus::kDriving;
+    Attraction waiting;  // nowhere to go this cycle: no force, keep planning
+    waiting.status = AttractionStatus::kDriving;
+    return waiting;
+  }
+
+  const double theta = status_.nd.direction_rad;
+  const double lateral = std::abs(theta) <= M_PI / 2.0 ? std::sin(theta) : (theta > 0.0 ? 1.0 : -1.0);
+  const double approach = std::min(1.0, (p - *goal_world_m_).norm() / options_.slow_down_distance_m);
+  const Eigen::Vector2d force_robot(options_.max_force_N * status_.nd.speed_fraction * approach,
+                                    options_.max_force_N * options_.turn_gain * lateral);
+  const SaturatedVector bounded = saturate_norm(force_robot, options_.max_force_N);
+  Attraction attraction;
+  attraction.force_world_N = T_world_leader.rotate_to_parent(bounded.value);
+  attraction.saturated = bounded.saturated;
+  attraction.status = AttractionStatus::kDriving;
+  status_.status = AttractionStatus::kDriving;
+  return attraction;
+}
+
+}  // namespace formation

@@ -1,0 +1,181 @@
+// The planner-reactor's statuses: bad goals, bad scans, stuck, replans, and the stop the
+// controller makes of them.
+#include "formation/planning/planner_reactor.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "formation/config/load_formation_config.h"
+#include "formation/control/formation_controller.h"
+#include "harness/sim/corridor_with_door.h"
+
+namespace formation {
+namespace {
+
+struct Scene {
+  harness::CorridorWithDoor corridor;
+  harness::SegmentWorld world = corridor.world();
+  OccupancyGrid prior = world.rasterise(corridor.grid(0.5));
+  harness::LaserSpec laser;
+};
+
+RobotState at(double x, double y, double heading = 0.0) {
+  RobotState state;
+  state.T_world_robot = Pose2{{x, y}, heading};
+  return state;
+}
+
+TEST(PlannerReactor, GoalOutsideTheMapStops) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({500.0, 0.0});
+  const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
+  const Attraction a = planner.compute(at(0, 0), &scan, 0.0);
+  EXPECT_EQ(a.status, AttractionStatus::kGoalOutsideMap);
+  EXPECT_EQ(a.force_world_N, Eigen::Vector2d::Zero());
+  EXPECT_TRUE(requires_stop(a.status));
+  planner.set_goal({std::numeric_limits<double>::quiet_NaN(), 0.0});
+  EXPECT_EQ(planner.compute(at(0, 0), &scan, 0.0).status, AttractionStatus::kGoalOutsideMap);
+}
+
+TEST(PlannerReactor, GoalInsideAnObstacleStops) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({10.1, -1.0});  // inside the cross wall
+  const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
+  EXPECT_EQ(planner.compute(at(0, 0), &scan, 0.0).status, AttractionStatus::kGoalInObstacle);
+}
+
+TEST(PlannerReactor, UnreachableGoalStops) {
+  Scene s;
+  s.corridor.door_low_y_m = s.corridor.door_high_y_m = 0.5;  // no door at all
+  s.world = s.corridor.world();
+  s.prior = s.world.rasterise(s.corridor.grid(0.5));
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({20.0, 0.0});
+  const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
+  const Attraction a = planner.compute(at(0, 0), &scan, 0.0);
+  EXPECT_EQ(a.status, AttractionStatus::kGoalUnreachable);
+  EXPECT_FALSE(planner.status().plan_valid);
+}
+
+TEST(PlannerReactor, MissingEmptyOrAllNanScansStop) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({20.0, 0.0});
+  EXPECT_EQ(planner.compute(at(0, 0), nullptr, 0.0).status, AttractionStatus::kNoScan);
+  LaserScan empty = s.world.scan(Pose2{}, s.laser, 0.0);
+  empty.ranges_m.clear();
+  EXPECT_EQ(planner.compute(at(0, 0), &empty, 0.0).status, AttractionStatus::kNoScan);
+  LaserScan nan = s.world.scan(Pose2{}, s.laser, 0.0);
+  for (double& r : nan.ranges_m) r = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(planner.compute(at(0, 0), &nan, 0.0).status, AttractionStatus::kNoScan);
+  // A good scan afterwards: planning resumes.
+  const LaserScan good = s.world.scan(Pose2{}, s.laser, 0.0);
+  EXPECT_EQ(planner.compute(at(0, 0), &good, 0.0).status, AttractionStatus::kDriving);
+}
+
+TEST(PlannerReactor, DrivesTowardsTheDoorAndReportsItsPlans) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({20.0, 0.0});
+  const LaserScan scan = s.world.scan(Pose2{{8.0, 0.0}, 0.0}, s.laser, 0.0);
+  const Attraction a = planner.compute(at(8.0, 0.0), &scan, 0.0);
+  ASSERT_EQ(a.status, AttractionStatus::kDriving);
+  const PlannerStatus& st = planner.status();
+  EXPECT_TRUE(st.plan_valid);
+  ASSERT_FALSE(st.global_path.empty());
+  ASSERT_FALSE(st.local_path.empty());
+  EXPECT_EQ(st.global_path.back(), Eigen::Vector2d(20.0, 0.0));
+  // The global path crosses the wall through the door.
+  bool through_door = false;
+  for (const Eigen::Vector2d& p : st.global_path) {
+    if (p.x() > 10.0 && p.x() < 10.2) through_door |= p.y() > 0.2 && p.y() < 1.8;
+  }
+  EXPECT_TRUE(through_door);
+  EXPECT_GT(a.force_world_N.x(), 0.0);  // forwards,
+  EXPECT_GT(a.force_world_N.y(), 0.0);  // and to the left, towards the door
+  EXPECT_LE(a.force_world_N.norm(), PlannerReactorOptions{}.max_force_N + 1e-9);
+}
+
+TEST(PlannerReactor, ObstacleAcrossThePathCausesAReplan) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({20.0, 0.0});
+  // Beyond the door the path runs along y = 0 or so; a box appears across it at x = 14.
+  std::vector<harness::Wall> walls = s.world.walls();
+  for (const harness::Wall& w : harness::block_walls(14.0, -1.0, 14.6, 1.2)) walls.push_back(w);
+  const harness::SegmentWorld blocked(walls);
+  const RobotState leader = at(11.5, 0.5);
+  const LaserScan before = s.world.scan(leader.T_world_robot, s.laser, 0.0);
+  planner.compute(leader, &before, 0.0);
+  ASSERT_TRUE(planner.status().plan_valid);
+  EXPECT_EQ(planner.status().replans, 0u);
+  for (int k = 0; k < 3; ++k) {
+    const LaserScan after = blocked.scan(leader.T_world_robot, s.laser, 0.1 * (k + 1));
+    planner.compute(leader, &after, 0.1 * (k + 1));
+  }
+  EXPECT_GE(planner.status().replans, 1u);
+  EXPECT_TRUE(planner.status().plan_valid);
+  for (const Eigen::Vector2d& p : planner.status().global_path) {
+    EXPECT_FALSE(p.x() > 14.0 && p.x() < 14.6 && p.y() > -1.0 && p.y() < 1.2) << p.transpose();
+  }
+}
+
+TEST(PlannerReactor, NoProgressForTheStuckTimeStops) {
+  Scene s;
+  PlannerReactorOptions options;
+  options.stuck_time_s = 2.0;
+  PlannerReactor planner(s.prior, options);
+  planner.set_goal({20.0, 0.0});
+  const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
+  AttractionStatus last = AttractionStatus::kNoGoal;
+  for (int k = 0; k <= 25; ++k) last = planner.compute(at(0.0, 0.0), &scan, 0.1 * k).status;
+  EXPECT_EQ(last, AttractionStatus::kStuck);
+}
+
+TEST(PlannerReactor, GoalReachedWithinTheTolerance) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({20.0, 0.0});
+  const LaserScan scan = s.world.scan(Pose2{{19.8, 0.1}, 0.0}, s.laser, 0.0);
+  const Attraction a = planner.compute(at(19.8, 0.1), &scan, 0.0);
+  EXPECT_EQ(a.status, AttractionStatus::kGoalReached);
+  EXPECT_FALSE(requires_stop(a.status));
+  EXPECT_EQ(a.force_world_N, Eigen::Vector2d::Zero());
+}
+
+TEST(PlannerReactor, ControllerBrakesTheLeaderWhenThePlannerStops) {
+  const FormationConfig config =
+      load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
+  FormationController leader(config, config.formation.leader);
+  ControlInput input;
+  input.team.resize(3);
+  for (RobotIndex k = 0; k < 3; ++k) {
+    input.team[k] = at(config.shape_offsets_leader_m[k].x(), config.shape_offsets_leader_m[k].y());
+  }
+  input.own = *input.team[0];
+  input.attraction.force_world_N = {15.0, 0.0};
+  input.attraction.status = AttractionStatus::kDriving;
+  ControlOutput out;
+  for (int k = 0; k < 10; ++k) {
+    input.now_s = 0.1 * k;
+    for (auto& mate : input.team) mate->stamp_s = input.now_s;
+    leader.step(input, &out);
+  }
+  ASSERT_GT(out.command.linear_mps, 0.0);
+  input.attraction = Attraction{};
+  input.attraction.status = AttractionStatus::kGoalUnreachable;
+  for (int k = 10; k < 40; ++k) {
+    input.now_s = 0.1 * k;
+    for (auto& mate : input.team) mate->stamp_s = input.now_s;
+    leader.step(input, &out);
+    EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kPlannerStop);
+  }
+  EXPECT_EQ(out.command.linear_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace formation
