@@ -1,3 +1,8 @@
+# Helpers shared by tests and benchmarks.
+add_library(formation_test_support STATIC support/random_buildings.cpp)
+target_include_directories(formation_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(formation_test_support PUBLIC formation::stack)
+
 if(FORMATION_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -5,7 +10,7 @@ if(FORMATION_BUILD_TESTS)
   # One executable per area, so a change rebuilds and reruns little.
   function(formation_test name)
     add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE harness_sim GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE harness_sim formation_test_support GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_buildings.h"
+
 namespace formation {
 namespace {
 
@@ -97,22 +99,7 @@ TEST(EStar, IsCloserToEuclideanThanEightConnectedDijkstra) {
   EXPECT_LT(estar.mean, grid.mean / 2.0);
 }
 
-// A 200 x 200 map with `count` random buildings of 4 to 12 cells a side, keeping the
-// corners free.
-std::vector<CellIndex> random_buildings(std::mt19937* rng, const GridGeometry& g, int count) {
-  std::uniform_int_distribution<int> side(4, 12), position(0, g.width - 1);
-  std::vector<CellIndex> cells;
-  for (int b = 0; b < count; ++b) {
-    const int x0 = position(*rng), y0 = position(*rng), w = side(*rng), h = side(*rng);
-    for (int y = y0; y < std::min(g.height, y0 + h); ++y) {
-      for (int x = x0; x < std::min(g.width, x0 + w); ++x) {
-        if ((x < 15 && y < 15) || (x > g.width - 16 && y > g.height - 16)) continue;
-        cells.push_back({x, y});
-      }
-    }
-  }
-  return cells;
-}
+using testing::random_buildings;
 
 TEST(EStar, RepairAfterRandomChangesEqualsRecomputation) {
   const GridGeometry g = free_grid();

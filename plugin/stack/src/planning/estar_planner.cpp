@@ -17,7 +17,8 @@ EStarPlanner::EStarPlanner(const GridGeometry& geometry, const EStarOptions& opt
       blocked_(geometry.cell_count(), 0),
       seed_(geometry.cell_count(), 0),
       value_(geometry.cell_count(), kInfinity),
-      rhs_(geometry.cell_count(), kInfinity) {}
+      rhs_(geometry.cell_count(), kInfinity),
+      queue_(geometry.cell_count()) {}
 
 void EStarPlanner::set_goal(const Eigen::Vector2d& goal_world_m) {
   goal_world_m_ = goal_world_m;
@@ -28,7 +29,7 @@ void EStarPlanner::reset_values() {
   std::fill(value_.begin(), value_.end(), kInfinity);
   std::fill(rhs_.begin(), rhs_.end(), kInfinity);
   std::fill(seed_.begin(), seed_.end(), 0);
-  queue_ = {};
+  queue_.clear();
   if (!goal_world_m_) return;
   const double h = geometry_.resolution_m;
   const CellIndex goal_cell = geometry_.cell_of(*goal_world_m_);
@@ -84,13 +85,14 @@ void EStarPlanner::set_blocked(const CellIndex& cell, bool is_blocked) {
 double EStarPlanner::lookahead(std::size_t index) const {
   if (blocked_[index]) return kInfinity;
   if (is_seed(index)) return rhs_[index];
-  const CellIndex c = geometry_.from_linear(index);
-  const auto value_at = [&](int x, int y) {
-    const CellIndex n{x, y};
-    return geometry_.contains(n) ? value_[geometry_.linear(n)] : kInfinity;
-  };
-  const double a = std::min(value_at(c.x - 1, c.y), value_at(c.x + 1, c.y));
-  const double b = std::min(value_at(c.x, c.y - 1), value_at(c.x, c.y + 1));
+  const std::size_t width = static_cast<std::size_t>(geometry_.width);
+  const std::size_t x = index % width, y = index / width;
+  const double left = x > 0 ? value_[index - 1] : kInfinity;
+  const double right = x + 1 < width ? value_[index + 1] : kInfinity;
+  const double down = y > 0 ? value_[index - width] : kInfinity;
+  const double up = y + 1 < static_cast<std::size_t>(geometry_.height) ? value_[index + width] : kInfinity;
+  const double a = std::min(left, right);
+  const double b = std::min(down, up);
   const double h = geometry_.resolution_m;
   if (a == kInfinity && b == kInfinity) return kInfinity;
   const double difference = std::abs(a - b);
@@ -99,28 +101,23 @@ double EStarPlanner::lookahead(std::size_t index) const {
 }
 
 void EStarPlanner::push(std::size_t index) {
-  queue_.push({std::min(value_[index], rhs_[index]), static_cast<std::uint32_t>(index)});
+  queue_.set(static_cast<std::uint32_t>(index), std::min(value_[index], rhs_[index]));
 }
 
 void EStarPlanner::update_cell(std::size_t index) {
   if (!is_seed(index) || blocked_[index]) rhs_[index] = lookahead(index);
-  if (value_[index] != rhs_[index]) push(index);
-}
-
-// Skips the queue entries that no longer describe their cell: entries are not removed
-// when a cell's key changes, and a consistent cell needs no processing.
-void EStarPlanner::drop_outdated_entries() {
-  while (!queue_.empty()) {
-    const auto [key, index] = queue_.top();
-    if (value_[index] != rhs_[index] && key == std::min(value_[index], rhs_[index])) return;
-    queue_.pop();
+  if (value_[index] != rhs_[index]) {
+    push(index);
+  } else {
+    queue_.erase(static_cast<std::uint32_t>(index));
   }
 }
 
-std::size_t EStarPlanner::propagate(const std::function<bool()>& done) {
+template <typename Done>
+std::size_t EStarPlanner::propagate(const Done& done) {
   std::size_t expanded = 0;
-  for (drop_outdated_entries(); !queue_.empty() && !done(); drop_outdated_entries()) {
-    const std::size_t index = queue_.top().second;
+  while (!queue_.empty() && !done()) {
+    const std::size_t index = queue_.top();
     queue_.pop();
     ++expanded;
     const CellIndex c = geometry_.from_linear(index);
@@ -143,7 +140,7 @@ std::size_t EStarPlanner::repair_until(const Eigen::Vector2d& robot_world_m) {
   if (!geometry_.contains(robot)) return 0;
   const std::size_t r = geometry_.linear(robot);
   // LPA*'s stopping rule: the robot's cell is consistent and nothing queued can lower it.
-  return propagate([&] { return value_[r] == rhs_[r] && queue_.top().first >= value_[r]; });
+  return propagate([&] { return value_[r] == rhs_[r] && queue_.top_key() >= value_[r]; });
 }
 
 std::size_t EStarPlanner::repair_all() {

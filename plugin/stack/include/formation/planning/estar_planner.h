@@ -1,16 +1,14 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <optional>
-#include <queue>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "formation/planning/grid_geometry.h"
+#include "formation/planning/indexed_min_heap.h"
 
 namespace formation {
 
@@ -76,15 +74,13 @@ class EStarPlanner {
   std::vector<Eigen::Vector2d> extract_path(const Eigen::Vector2d& start_world_m) const;
 
  private:
-  using QueueEntry = std::pair<double, std::uint32_t>;  // key, linear index
-
   void reset_values();
   double lookahead(std::size_t index) const;
   void update_cell(std::size_t index);
   void push(std::size_t index);
   bool is_seed(std::size_t index) const { return seed_[index] != 0; }
-  std::size_t propagate(const std::function<bool()>& done);
-  void drop_outdated_entries();
+  template <typename Done>
+  std::size_t propagate(const Done& done);
   bool line_of_sight_to_goal(const CellIndex& cell) const;
   Eigen::Vector2d gradient_at(const Eigen::Vector2d& p_cells) const;
 
@@ -95,7 +91,8 @@ class EStarPlanner {
   std::vector<std::uint8_t> seed_;
   std::vector<double> value_;
   std::vector<double> rhs_;
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
+  /// Exactly the inconsistent cells, keyed by min(value, rhs).
+  IndexedMinHeap queue_;
 };
 
 }  // namespace formation
