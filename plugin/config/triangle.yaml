@@ -64,7 +64,32 @@ controller:
   stale_teammate_policy: brake
   max_total_force_N: 40.0
 
-attraction:
+attraction:            # straight-line G_L, where the way is clear
   gain_N_per_m: 10.0
   max_force_N: 20.0
   goal_tolerance_m: 0.25
+
+planner:               # the leader's planner-reactor: E*, D* Lite, ND
+  global_inflation_radius_m: 0.45
+  exact_seed_radius_cells: 6.0
+  local_window_cells: 160
+  local_resolution_m: 0.05
+  local_inflation_radius_m: 0.30
+  recentre_distance_m: 1.0
+  local_goal_margin_m: 0.6
+  local_goal_shift_m: 1.0
+  lookahead_m: 1.0
+  max_force_N: 20.0
+  turn_gain: 1.0
+  slow_down_distance_m: 1.5
+  goal_tolerance_m: 0.3
+  stuck_time_s: 15.0
+  stuck_distance_m: 0.25
+  nd:
+    sector_count: 180
+    front_m: 0.255
+    back_m: 0.255
+    half_width_m: 0.25
+    security_distance_m: 0.4
+    discontinuity_m: 0.7
+    max_range_m: 4.0

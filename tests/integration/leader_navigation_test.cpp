@@ -29,7 +29,7 @@ Outcome drive_through_the_door(const FormationConfig& config, bool prior_map) {
   harness::LaserSpec laser;
   laser.T_robot_sensor.translation_m = {harness::kPioneer3atLaserForward_m, 0.0};
   harness::KinematicFormationRun run(config, world, laser, Pose2{}, {20.0, 0.0},
-                                     std::make_unique<PlannerReactor>(map, PlannerReactorOptions{}));
+                                     std::make_unique<PlannerReactor>(map, config.planner));
   Outcome outcome;
   while (run.now_s() < 150.0) {
     run.step();

@@ -145,6 +145,23 @@ TEST(LoadFormationConfigRejects, OutOfRangeValues) {
   expect_rejected(with("gains: {spring_stiffness_N_per_m: .nan}\n"), {"finite number"});
 }
 
+TEST(LoadFormationConfig, PlannerOptionsAreRead) {
+  const FormationConfig config = parse_formation_config(
+      with("planner: {lookahead_m: 1.5, local_window_cells: 100, nd: {security_distance_m: 0.3}}\n"), "team.yaml");
+  EXPECT_EQ(config.planner.lookahead_m, 1.5);
+  EXPECT_EQ(config.planner.local_window_cells, 100);
+  EXPECT_EQ(config.planner.nd.security_distance_m, 0.3);
+  EXPECT_EQ(config.planner.max_force_N, PlannerReactorOptions{}.max_force_N);
+}
+
+TEST(LoadFormationConfigRejects, BadPlannerOptions) {
+  expect_rejected(with("planner: {turn_gain: 1.5}\n"), {"planner.turn_gain", "[0, 1]", "1.5"});
+  expect_rejected(with("planner: {local_window_cells: 8}\n"), {"planner.local_window_cells", ">= 16", "8"});
+  expect_rejected(with("planner: {nd: {discontinuity_m: 0.4}}\n"), {"planner.nd.discontinuity_m", "robot's width"});
+  expect_rejected(with("planner: {local_goal_margin_m: 5}\n"), {"planner.local_goal_margin_m", "half the local window"});
+  expect_rejected(with("planner: {nd: {sectors: 90}}\n"), {"planner.nd.sectors", "unknown key"});
+}
+
 TEST(LoadFormationConfigRejects, UnknownKeys) {
   expect_rejected(with("gains: {spring_stifness_N_per_m: 3}\n"), {"gains.spring_stifness_N_per_m", "unknown key"});
   expect_rejected(with("controler: {}\n"), {"controler", "unknown key"});

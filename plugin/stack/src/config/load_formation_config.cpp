@@ -442,6 +442,47 @@ void read_attraction(const Context& ctx, const YAML::Node& node, StraightLineAtt
   r.finish();
 }
 
+void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOptions* p) {
+  MapReader r(ctx, node, "planner");
+  p->global_inflation_radius_m = r.real("global_inflation_radius_m", p->global_inflation_radius_m, non_negative());
+  p->estar.exact_seed_radius_cells = r.real("exact_seed_radius_cells", p->estar.exact_seed_radius_cells, non_negative());
+  p->local_window_cells = r.integer("local_window_cells", p->local_window_cells, 16);
+  p->local_resolution_m = r.real("local_resolution_m", p->local_resolution_m, positive());
+  p->local_inflation_radius_m = r.real("local_inflation_radius_m", p->local_inflation_radius_m, non_negative());
+  p->recentre_distance_m = r.real("recentre_distance_m", p->recentre_distance_m, positive());
+  p->local_goal_margin_m = r.real("local_goal_margin_m", p->local_goal_margin_m, non_negative());
+  p->local_goal_shift_m = r.real("local_goal_shift_m", p->local_goal_shift_m, positive());
+  p->lookahead_m = r.real("lookahead_m", p->lookahead_m, positive());
+  p->max_force_N = r.real("max_force_N", p->max_force_N, positive());
+  p->turn_gain = r.real("turn_gain", p->turn_gain, between(0.0, 1.0));
+  p->slow_down_distance_m = r.real("slow_down_distance_m", p->slow_down_distance_m, positive());
+  p->goal_tolerance_m = r.real("goal_tolerance_m", p->goal_tolerance_m, positive());
+  p->stuck_time_s = r.real("stuck_time_s", p->stuck_time_s, positive());
+  p->stuck_distance_m = r.real("stuck_distance_m", p->stuck_distance_m, positive());
+
+  const YAML::Node nd_node = r.child("nd");
+  MapReader nd(ctx, nd_node, "planner.nd");
+  NearnessDiagramOptions& o = p->nd;
+  o.sector_count = nd.integer("sector_count", o.sector_count, 8);
+  o.front_m = nd.real("front_m", o.front_m, positive());
+  o.back_m = nd.real("back_m", o.back_m, positive());
+  o.half_width_m = nd.real("half_width_m", o.half_width_m, positive());
+  o.security_distance_m = nd.real("security_distance_m", o.security_distance_m, positive());
+  o.discontinuity_m = nd.real("discontinuity_m", o.discontinuity_m, positive());
+  o.max_range_m = nd.real("max_range_m", o.max_range_m, positive());
+  nd.finish();
+  if (o.discontinuity_m <= 2.0 * o.half_width_m) {
+    ctx.fail(nd_node["discontinuity_m"], "planner.nd.discontinuity_m",
+             "must exceed the robot's width (2 half_width_m), or no gap lets it through");
+  }
+  const double half_window_m = 0.5 * p->local_window_cells * p->local_resolution_m;
+  if (p->local_goal_margin_m >= half_window_m) {
+    ctx.fail(node["local_goal_margin_m"], "planner.local_goal_margin_m",
+             "must be below half the local window (" + std::to_string(half_window_m) + " m)");
+  }
+  r.finish();
+}
+
 }  // namespace
 
 FormationConfig parse_formation_config(const std::string& yaml_text, const std::string& source_name) {
@@ -465,6 +506,7 @@ FormationConfig parse_formation_config(const std::string& yaml_text, const std::
   read_motion_limits(ctx, top.child("motion_limits"), &config.motion_limits);
   read_controller(ctx, top.child("controller"), &config.controller);
   read_attraction(ctx, top.child("attraction"), &config.attraction);
+  read_planner(ctx, top.child("planner"), &config.planner);
   top.finish();
   return config;
 }

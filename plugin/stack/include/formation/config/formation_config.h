@@ -10,6 +10,7 @@
 #include "formation/environment/environment_force.h"
 #include "formation/environment/scan_pipeline.h"
 #include "formation/motion/motion_model.h"
+#include "formation/planning/planner_reactor_options.h"
 #include "formation/structure/formation_spec.h"
 #include "formation/structure/structure_gains.h"
 
@@ -29,6 +30,8 @@ struct FormationConfig {
   MotionLimits motion_limits;
   ControllerOptions controller;
   StraightLineAttractionOptions attraction;
+  /// The leader's planner-reactor (section III-B).
+  PlannerReactorOptions planner;
 };
 
 }  // namespace formation

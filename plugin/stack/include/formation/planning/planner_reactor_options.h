@@ -1,0 +1,44 @@
+#pragma once
+
+#include "formation/planning/estar_planner.h"
+#include "formation/planning/nearness_diagram.h"
+
+namespace formation {
+
+/// Parameters of the leader's planner-reactor (paper, section III-B).
+struct PlannerReactorOptions {
+  /// Global level (E*): obstacles are grown by this radius, the robot's plus a margin [m],
+  /// >= 0. On 0.5 m cells a radius under 0.5 m blocks the obstacle cells alone, so a
+  /// passage one robot wide stays open; the local level keeps the real clearance.
+  double global_inflation_radius_m = 0.45;
+  EStarOptions estar;
+  /// Local level (D* Lite): a window of window_cells x window_cells cells of local
+  /// resolution, moving with the leader (defaults: 160 x 0.05 m = 8 m x 8 m).
+  int local_window_cells = 160;
+  double local_resolution_m = 0.05;
+  /// The local map grows obstacles by this radius: a Pioneer's half width plus 5 cm [m].
+  double local_inflation_radius_m = 0.30;
+  /// The window re-centres on the leader when it has drifted this far from its centre [m].
+  double recentre_distance_m = 1.0;
+  /// The local goal is where the global path leaves the window shrunk by this margin [m];
+  /// it is kept until the new one lies farther than local_goal_shift_m from it.
+  double local_goal_margin_m = 0.6;
+  double local_goal_shift_m = 1.0;
+  /// ND aims at the point of the local path this far ahead [m].
+  double lookahead_m = 1.0;
+  NearnessDiagramOptions nd;
+  /// G_L: forward part max_force_N times ND's speed, lateral (turning) part max_force_N
+  /// times turn_gain times sin(direction) (the sign of it beyond 90 degrees), the whole
+  /// bounded by max_force_N [N]. Within slow_down_distance_m of the goal the forward part
+  /// shrinks in proportion, so the leader stops on the goal instead of circling it.
+  double max_force_N = 20.0;
+  double turn_gain = 1.0;
+  double slow_down_distance_m = 1.5;
+  /// The goal counts as reached within this distance [m].
+  double goal_tolerance_m = 0.3;
+  /// Stuck: the leader has not moved stuck_distance_m in stuck_time_s (as Player's nd).
+  double stuck_time_s = 15.0;
+  double stuck_distance_m = 0.25;
+};
+
+}  // namespace formation
