@@ -9,9 +9,7 @@ void extract_scan_points(const LaserScan& scan, double security_distance_m, Scan
   const double security_distance_sq = security_distance_m * security_distance_m;
   for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
     const double range_m = scan.ranges_m[k];
-    // Written so that NaN fails the test and counts as invalid.
-    if (!(std::isfinite(range_m) && range_m >= scan.min_range_m && range_m < scan.max_range_m &&
-          range_m >= 0.0)) {
+    if (scan.reading_kind(k) != ReadingKind::kReturn) {
       ++out->invalid_readings;
       continue;
     }

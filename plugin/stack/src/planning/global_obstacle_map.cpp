@@ -1,5 +1,7 @@
 #include "formation/planning/global_obstacle_map.h"
 
+#include "formation/planning/scan_rays.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,29 +58,20 @@ void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<
 
 void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped) {
   const GridGeometry& g = geometry();
-  const Pose2 T_world_sensor = T_world_robot.compose(scan.T_robot_sensor);
-  const Eigen::Vector2d origin = T_world_sensor.translation_m;
   const double step_m = 0.5 * g.resolution_m;
-  for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
-    const double range = scan.ranges_m[k];
-    if (!std::isfinite(range) || range < scan.min_range_m || range < 0.0) continue;
-    const double angle = T_world_sensor.heading_rad + scan.beam_angle_rad(k);
-    if (!std::isfinite(angle)) continue;
-    const bool is_return = range < scan.max_range_m;
-    const double length = is_return ? range : scan.max_range_m;
-    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
-    const CellIndex hit_cell = g.cell_of(origin + length * direction);
+  for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) {
+    const CellIndex hit_cell = g.cell_of(ray.origin_world_m + ray.length_m * ray.direction_world);
     // Cells the beam crossed, up to a cell short of the return, lose evidence.
-    const double clear_until = length - (is_return ? g.resolution_m : 0.0);
+    const double clear_until = ray.length_m - (ray.ends_on_return ? g.resolution_m : 0.0);
     CellIndex last{std::numeric_limits<int>::min(), 0};
     for (double s = 0.0; s < clear_until; s += step_m) {
-      const CellIndex c = g.cell_of(origin + s * direction);
+      const CellIndex c = g.cell_of(ray.origin_world_m + s * ray.direction_world);
       if (c == last || c == hit_cell) continue;
       last = c;
       add_evidence(c, -1, flipped);
     }
-    if (is_return) add_evidence(hit_cell, +1, flipped);
-  }
+    if (ray.ends_on_return) add_evidence(hit_cell, +1, flipped);
+  });
 }
 
 }  // namespace formation

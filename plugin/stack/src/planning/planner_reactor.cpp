@@ -96,9 +96,10 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   // The scan: without a valid reading there is nothing to avoid obstacles with.
   if (scan == nullptr) return stop(AttractionStatus::kNoScan);
   extract_scan_points(*scan, options_.nd.max_range_m, &scan_points_);
-  const bool any_reading = std::any_of(scan->ranges_m.begin(), scan->ranges_m.end(), [&](double r) {
-    return std::isfinite(r) && r >= scan->min_range_m && r >= 0.0;
-  });
+  bool any_reading = false;
+  for (std::size_t k = 0; k < scan->ranges_m.size() && !any_reading; ++k) {
+    any_reading = scan->reading_kind(k) != ReadingKind::kInvalid;
+  }
   if (!any_reading) return stop(AttractionStatus::kNoScan);
 
   // Global level: what the scan shows goes into the map; E* repairs only what changed.

@@ -6,6 +6,13 @@
 
 namespace formation {
 
+/// What one reading of a scan is.
+enum class ReadingKind {
+  kReturn,   ///< finite, min_range_m <= r < max_range_m: an echo at r
+  kNoEcho,   ///< r >= max_range_m (finite or +inf): nothing within range
+  kInvalid,  ///< NaN, -inf, negative or below min range: no information
+};
+
 /// One planar laser scan, as a SICK LMS200 (or Player's laser interface) delivers it.
 ///
 /// Beam k points at angle start_angle_rad + k * angle_increment_rad in the sensor frame
@@ -26,6 +33,13 @@ struct LaserScan {
   /// Angle of beam k in the sensor frame [rad].
   double beam_angle_rad(std::size_t k) const {
     return start_angle_rad + static_cast<double>(k) * angle_increment_rad;
+  }
+
+  /// Classifies reading k. Written so that NaN fails every comparison and is invalid.
+  ReadingKind reading_kind(std::size_t k) const {
+    const double r = ranges_m[k];
+    if (!(r >= min_range_m && r >= 0.0)) return ReadingKind::kInvalid;
+    return r < max_range_m ? ReadingKind::kReturn : ReadingKind::kNoEcho;
   }
 };
 
