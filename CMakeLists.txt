@@ -26,6 +26,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# Image decoding for map files (Debian's compiled stb).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # Only the components the scan pipeline uses; PCL stays private to the stack library.
 find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree filters)
 

@@ -11,6 +11,7 @@ add_library(formation_stack SHARED
   src/environment/scan_pipeline.cpp
   src/environment/scan_points.cpp
   src/environment/split_and_merge.cpp
+  src/maps/load_map.cpp
   src/motion/motion_generator.cpp
   src/planning/dstar_lite.cpp
   src/planning/estar_planner.cpp
@@ -33,7 +34,7 @@ target_include_directories(formation_stack PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(formation_stack
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp ${PCL_LIBRARIES})
+  PRIVATE yaml-cpp ${PCL_LIBRARIES} PkgConfig::STB)
 # PCL's include directories and definitions are applied to this target only.
 target_include_directories(formation_stack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(formation_stack PRIVATE ${PCL_DEFINITIONS})
