@@ -39,6 +39,9 @@ if(FORMATION_BUILD_TESTS)
     unit/planning/dstar_lite_test.cpp
     unit/planning/nearness_diagram_test.cpp
     unit/planning/planner_reactor_test.cpp)
+  formation_test(sim_models_test
+    unit/sim/world_models_test.cpp
+    unit/sim/sensor_models_test.cpp)
   formation_test(closed_loop_test
     integration/closed_loop_test.cpp
     integration/leader_navigation_test.cpp)

@@ -1,5 +1,11 @@
 # Simulation core shared by the harness, the demo and the tests.
 add_library(harness_sim STATIC
+  src/diff_drive_robot.cpp
+  src/grid_world.cpp
+  src/oriented_box.cpp
+  src/radio.cpp
+  src/simulated_laser.cpp
+  src/walking_person.cpp
   src/segment_world.cpp
   src/corridor_with_door.cpp
   src/kinematic_formation_run.cpp

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <random>
+
+#include "formation/common/pose2.h"
+#include "formation/common/robot_state.h"
+#include "formation/common/velocity_command.h"
+#include "formation/motion/motion_model.h"
+
+namespace harness {
+
+/// How a simulated differential-drive robot answers its commands.
+struct DriveModel {
+  /// The wheels reach a commanded speed as a first-order lag with this time constant [s].
+  double actuator_time_constant_s = 0.15;
+  /// The robot's own limits: speeds, accelerations, and the dead band below which a
+  /// command does not move it (a Pioneer 3-AT's by default).
+  formation::MotionLimits limits;
+};
+
+/// The noise of a robot's localisation: each estimate is the true pose plus Gaussian
+/// noise of these deviations.
+struct LocalisationModel {
+  double position_sigma_m = 0.02;
+  double heading_sigma_rad = 0.01;
+};
+
+/// A simulated differential-drive robot: its true pose and velocity, driven by the last
+/// command it received.
+class DiffDriveRobot {
+ public:
+  DiffDriveRobot(const formation::Pose2& T_world_robot, const DriveModel& model);
+
+  /// Holds `command` until the next one.
+  void command(const formation::VelocityCommand& command) { command_ = command; }
+  const formation::VelocityCommand& last_command() const { return command_; }
+
+  /// Advances the true state by `dt_s` [s]: the command through the dead band, the lag
+  /// (exact exponential step), the acceleration and speed limits, then the pose along
+  /// the exact arc of the new velocity.
+  void step(double dt_s);
+
+  const formation::Pose2& pose() const { return T_world_robot_; }
+  /// The true velocity: forward [m/s] and yaw rate [rad/s].
+  const formation::VelocityCommand& velocity() const { return velocity_; }
+
+ private:
+  DriveModel model_;
+  formation::Pose2 T_world_robot_;
+  formation::VelocityCommand velocity_;
+  formation::VelocityCommand command_;
+};
+
+/// The robot's own estimate of its state at `stamp_s`, with localisation noise drawn from
+/// `generator`.
+formation::RobotState localise(const DiffDriveRobot& robot, double stamp_s, const LocalisationModel& model,
+                               std::mt19937_64* generator);
+
+}  // namespace harness
