@@ -42,6 +42,8 @@ if(FORMATION_BUILD_TESTS)
   formation_test(sim_models_test
     unit/sim/world_models_test.cpp
     unit/sim/sensor_models_test.cpp)
+  formation_test(verify_test unit/verify/collision_world_test.cpp)
+  target_link_libraries(verify_test PRIVATE harness_verify)
   formation_test(closed_loop_test
     integration/closed_loop_test.cpp
     integration/leader_navigation_test.cpp)
