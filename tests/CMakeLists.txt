@@ -44,6 +44,10 @@ if(FORMATION_BUILD_TESTS)
     unit/sim/sensor_models_test.cpp)
   formation_test(verify_test unit/verify/collision_world_test.cpp)
   target_link_libraries(verify_test PRIVATE harness_verify)
+  formation_test(scenario_test unit/scenario/load_scenario_test.cpp)
+  target_link_libraries(scenario_test PRIVATE harness_scenario)
+  formation_test(harness_run_test integration/harness_run_test.cpp)
+  target_link_libraries(harness_run_test PRIVATE harness_run)
   formation_test(closed_loop_test
     integration/closed_loop_test.cpp
     integration/leader_navigation_test.cpp)

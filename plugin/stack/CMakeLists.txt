@@ -34,7 +34,10 @@ target_include_directories(formation_stack PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(formation_stack
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp ${PCL_LIBRARIES} PkgConfig::STB)
+  PRIVATE ${PCL_LIBRARIES} PkgConfig::STB)
+# yaml-cpp is public only for loaders elsewhere in the project that include
+# formation/config/detail/yaml_reader.h (the harness's scenario loader).
+target_link_libraries(formation_stack PUBLIC $<BUILD_INTERFACE:yaml-cpp>)
 # PCL's include directories and definitions are applied to this target only.
 target_include_directories(formation_stack SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(formation_stack PRIVATE ${PCL_DEFINITIONS})

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "formation/common/angle.h"
-#include "yaml_reader.h"
+#include "formation/config/detail/yaml_reader.h"
 
 namespace formation {
 namespace {

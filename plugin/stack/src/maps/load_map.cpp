@@ -8,7 +8,7 @@
 
 #include <stb_image.h>
 
-#include "../config/yaml_reader.h"
+#include "formation/config/detail/yaml_reader.h"
 
 namespace formation {
 namespace {

@@ -1,7 +1,9 @@
 #pragma once
 
-// Reading validated values out of YAML, for the library's loaders (formation configs, map
-// files). Private to the library: yaml-cpp stays out of the public headers.
+// Reading validated values out of YAML: the one set of helpers behind every loader of the
+// project (formation configs, map files, the harness's scenarios), so every file reports
+// errors the same way. A detail header: it includes yaml-cpp, so only loaders' sources
+// include it, never other headers.
 
 #include <cmath>
 #include <functional>
@@ -23,6 +25,10 @@ using Check = std::function<std::string(double)>;
 
 inline Check positive() {
   return [](double v) { return v > 0.0 ? "" : std::string("must be > 0"); };
+}
+/// Any finite number (finiteness is checked when the value is read).
+inline Check any_value() {
+  return [](double) { return std::string(); };
 }
 inline Check non_negative() {
   return [](double v) { return v >= 0.0 ? "" : std::string("must be >= 0"); };
@@ -126,6 +132,16 @@ class MapReader {
                 "must be >= " + std::to_string(low) + ", got " + value.Scalar());
     }
     return number;
+  }
+
+  bool boolean(const std::string& key, bool fallback) {
+    const YAML::Node value = child(key);
+    if (!value.IsDefined()) return fallback;
+    bool result = false;
+    if (!value.IsScalar() || !YAML::convert<bool>::decode(value, result)) {
+      ctx_.fail(value, key_path(key), "expected true or false, got " + describe(value));
+    }
+    return result;
   }
 
   template <typename Enum>

@@ -1,0 +1,90 @@
+// formation-harness: runs a formation scenario in simulation, verifies it with FCL, and
+// writes trajectory.csv and metrics.json.
+//
+// Exit status: 0 goal reached and collision-free; 1 the run failed its verdict
+// (collision, timeout, stuck, a stop by the planner); 2 bad input.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/run/experiment_runner.h"
+#include "harness/run/run_outputs.h"
+#include "harness/scenario/load_scenario.h"
+
+namespace {
+
+// A progress bar on a terminal; nothing when standard error is not one.
+void show_progress(double fraction) {
+  static int last = -1;
+  const int percent = static_cast<int>(100.0 * fraction);
+  if (percent == last) return;
+  last = percent;
+  const int filled = percent / 5;
+  std::fprintf(stderr, "\r[%-20.*s] %3d%%", filled, "####################", percent);
+  if (percent >= 100) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run formation scenarios in simulation and verify that they are collision-free."};
+  app.require_subcommand(1);
+  CLI::App* run = app.add_subcommand("run", "run a scenario and write trajectory.csv and metrics.json");
+  std::string scenario_path, out_dir;
+  std::int64_t seed = -1;
+  bool force = false;
+  run->add_option("scenario", scenario_path, "scenario file (YAML)")->required();
+  run->add_option("--out", out_dir, "directory for the results")->required();
+  run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
+  run->add_flag("--force", force, "overwrite results already in --out");
+  CLI11_PARSE(app, argc, argv);
+
+  harness::Scenario scenario;
+  try {
+    scenario = harness::load_scenario(scenario_path);
+  } catch (const formation::ConfigError& error) {
+    std::cerr << "formation-harness: " << error.what() << "\n";
+    return 2;
+  }
+  if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
+
+  namespace fs = std::filesystem;
+  const fs::path out(out_dir);
+  if (!force && (fs::exists(out / "metrics.json") || fs::exists(out / "trajectory.csv"))) {
+    std::cerr << "formation-harness: " << out.string() << " already holds results; pass --force to overwrite\n";
+    return 2;
+  }
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) {
+    std::cerr << "formation-harness: cannot create " << out.string() << ": " << error.message() << "\n";
+    return 2;
+  }
+
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const harness::RunResult result = harness::run_scenario(scenario, terminal ? show_progress : nullptr);
+  try {
+    harness::write_trajectory_csv(result, scenario.formation.formation.robot_names, (out / "trajectory.csv").string());
+    harness::write_metrics_json(result, (out / "metrics.json").string());
+  } catch (const std::exception& e) {
+    std::cerr << "formation-harness: " << e.what() << "\n";
+    return 2;
+  }
+  std::printf("%s: %s, %s, %.1f s simulated in %.2f s (%.0f x real time)\n", scenario.name.c_str(),
+              result.goal_reached ? "goal reached" : formation::to_string(result.leader_status),
+              result.collision_free ? "collision-free" : result.collision_description.c_str(), result.sim_time_s,
+              result.wall_time_s, result.real_time_factor);
+  if (std::isfinite(result.min_clearance_m)) {
+    std::printf("min clearance %.3f m (%s at t = %.1f s), formation error rms %.3f m, final %.3f m\n",
+                result.min_clearance_m, result.min_clearance_robot.c_str(), result.min_clearance_time_s,
+                result.formation_error_rms_m, result.formation_error_final_m);
+  }
+  return result.goal_reached && result.collision_free ? 0 : 1;
+}

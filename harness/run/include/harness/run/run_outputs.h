@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+
+#include "harness/run/run_result.h"
+
+namespace harness {
+
+/// Writes trajectory.csv: one row per robot and control cycle, columns time_s, robot, x_m,
+/// y_m, theta_rad, cmd_v_mps, cmd_w_radps, v_mps, w_radps, clearance_m (the clearance at
+/// the last physics step; inf before the first), fixed formatting, so two runs of the
+/// same scenario and seed give identical files. Throws std::runtime_error when the file
+/// cannot be written.
+void write_trajectory_csv(const RunResult& result, const std::vector<std::string>& robot_names,
+                          const std::string& path);
+
+/// Writes metrics.json: the verdict and every figure of RunResult, keys in a fixed order.
+void write_metrics_json(const RunResult& result, const std::string& path);
+
+}  // namespace harness

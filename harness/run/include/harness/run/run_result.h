@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formation/common/pose2.h"
+#include "formation/common/velocity_command.h"
+#include "formation/control/leader_attraction.h"
+
+namespace harness {
+
+/// One robot at one control cycle, as trajectory.csv records it.
+struct TrajectorySample {
+  double time_s = 0.0;
+  std::size_t robot = 0;
+  formation::Pose2 pose;                  ///< true pose, world
+  formation::VelocityCommand commanded;   ///< what its controller sent
+  formation::VelocityCommand actual;      ///< its true velocity
+  double clearance_m = 0.0;               ///< footprint to the nearest wall
+};
+
+/// Figures of one robot over a run.
+struct RobotFigures {
+  std::string name;
+  double path_length_m = 0.0;
+  double max_v_mps = 0.0;
+  double max_w_radps = 0.0;
+  double min_clearance_m = 0.0;
+};
+
+/// The verdict and figures of one run (metrics.json). Wall-clock fields are the only
+/// ones that differ between two runs of the same scenario and seed.
+struct RunResult {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  bool collision_free = true;
+  bool goal_reached = false;
+  double time_to_goal_s = -1.0;  ///< -1 when not reached
+  formation::AttractionStatus leader_status = formation::AttractionStatus::kNoGoal;
+  /// Closest approach of any footprint to a wall or person [m], and where and when.
+  double min_clearance_m = 0.0;
+  Eigen::Vector2d min_clearance_where_m = Eigen::Vector2d::Zero();
+  double min_clearance_time_s = 0.0;
+  std::string min_clearance_robot;
+  double min_inter_robot_distance_m = 0.0;
+  /// The first collision, when there was one.
+  std::string collision_description;
+  double formation_error_rms_m = 0.0;
+  double formation_error_final_m = 0.0;
+  std::vector<RobotFigures> robots;
+  std::size_t control_cycles = 0;
+  std::size_t physics_steps = 0;
+  std::size_t replans = 0;
+  double sim_time_s = 0.0;
+  // Wall clock:
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  double max_control_cycle_compute_s = 0.0;
+  std::vector<TrajectorySample> trajectory;
+};
+
+}  // namespace harness

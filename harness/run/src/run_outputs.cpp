@@ -1,0 +1,80 @@
+#include "harness/run/run_outputs.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace harness {
+namespace {
+
+std::ofstream open_for_writing(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+  return out;
+}
+
+// JSON has no infinity: an unbounded clearance (no wall in the map) is written as null.
+nlohmann::ordered_json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+void write_trajectory_csv(const RunResult& result, const std::vector<std::string>& robot_names,
+                          const std::string& path) {
+  std::ofstream out = open_for_writing(path);
+  out << "time_s,robot,x_m,y_m,theta_rad,cmd_v_mps,cmd_w_radps,v_mps,w_radps,clearance_m\n";
+  char line[512];
+  for (const TrajectorySample& s : result.trajectory) {
+    std::snprintf(line, sizeof line, "%.3f,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.time_s,
+                  robot_names[s.robot].c_str(), s.pose.translation_m.x(), s.pose.translation_m.y(), s.pose.heading_rad,
+                  s.commanded.linear_mps, s.commanded.angular_radps, s.actual.linear_mps, s.actual.angular_radps,
+                  s.clearance_m);
+    out << line;
+  }
+  if (!out) throw std::runtime_error(path + ": writing failed");
+}
+
+void write_metrics_json(const RunResult& r, const std::string& path) {
+  nlohmann::ordered_json j;
+  j["scenario"] = r.scenario;
+  j["seed"] = r.seed;
+  j["collision_free"] = r.collision_free;
+  j["goal_reached"] = r.goal_reached;
+  j["time_to_goal_s"] = r.goal_reached ? nlohmann::ordered_json(r.time_to_goal_s) : nlohmann::ordered_json(nullptr);
+  j["leader_status"] = formation::to_string(r.leader_status);
+  j["collision"] = r.collision_description;
+  j["min_clearance_m"] = finite_or_null(r.min_clearance_m);
+  j["min_clearance_at"] = {{"robot", r.min_clearance_robot},
+                           {"time_s", r.min_clearance_time_s},
+                           {"x_m", r.min_clearance_where_m.x()},
+                           {"y_m", r.min_clearance_where_m.y()}};
+  j["min_inter_robot_distance_m"] = finite_or_null(r.min_inter_robot_distance_m);
+  j["formation_error_rms_m"] = r.formation_error_rms_m;
+  j["formation_error_final_m"] = r.formation_error_final_m;
+  j["replans"] = r.replans;
+  j["control_cycles"] = r.control_cycles;
+  j["physics_steps"] = r.physics_steps;
+  j["sim_time_s"] = r.sim_time_s;
+  nlohmann::ordered_json robots = nlohmann::ordered_json::array();
+  for (const RobotFigures& f : r.robots) {
+    robots.push_back({{"name", f.name},
+                      {"path_length_m", f.path_length_m},
+                      {"max_v_mps", f.max_v_mps},
+                      {"max_w_radps", f.max_w_radps},
+                      {"min_clearance_m", finite_or_null(f.min_clearance_m)}});
+  }
+  j["robots"] = robots;
+  // Wall-clock figures last: the only ones that differ between identical runs.
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.real_time_factor;
+  j["max_control_cycle_compute_s"] = r.max_control_cycle_compute_s;
+  std::ofstream out = open_for_writing(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(path + ": writing failed");
+}
+
+}  // namespace harness

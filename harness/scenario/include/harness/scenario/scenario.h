@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formation/common/pose2.h"
+#include "formation/config/formation_config.h"
+#include "formation/maps/occupancy_map.h"
+#include "harness/sim/diff_drive_robot.h"
+#include "harness/sim/radio.h"
+#include "harness/sim/simulated_laser.h"
+#include "harness/sim/walking_person.h"
+
+namespace harness {
+
+/// How the leader gets its goal force.
+enum class LeaderPlanner { kPlannerReactor, kStraightLine };
+
+/// Everything one run needs, parsed and validated from a scenario file (format: README,
+/// "Scenario files"). Past the loader, the runner trusts it.
+struct Scenario {
+  std::string name;
+  std::string source;  ///< the scenario file
+  /// The world: the map the robots move in, and the leader's prior map (the same map
+  /// unless the scenario names another, e.g. one without an obstacle that appears).
+  formation::OccupancyMap world_map;
+  formation::OccupancyMap leader_map;
+  formation::FormationConfig formation;
+  /// The leader's start pose; the followers start in the rest shape around it.
+  formation::Pose2 T_world_leader_start;
+  Eigen::Vector2d goal_world_m = Eigen::Vector2d::Zero();
+  LeaderPlanner leader_planner = LeaderPlanner::kPlannerReactor;
+  std::uint64_t seed = 1;
+  double duration_s = 120.0;
+  double physics_step_s = 0.01;
+  double control_period_s = 0.1;
+  LaserModel laser;
+  DriveModel drive;
+  LocalisationModel localisation;
+  RadioModel radio;
+  std::vector<WalkingPerson> people;
+  /// Footprint of every robot [m] (a Pioneer 3-AT's).
+  double robot_length_m = 0.51;
+  double robot_width_m = 0.50;
+  /// Check clearances and continuous collisions at every physics step.
+  bool verify = true;
+};
+
+}  // namespace harness

@@ -1,0 +1,193 @@
+#include "harness/scenario/load_scenario.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "formation/config/detail/yaml_reader.h"
+#include "formation/config/load_formation_config.h"
+#include "formation/maps/load_map.h"
+
+namespace harness {
+namespace {
+
+using namespace formation::yaml_reader;
+using formation::ConfigError;
+
+std::string resolve(const std::string& scenario_path, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  return p.is_absolute() ? relative : (std::filesystem::path(scenario_path).parent_path() / p).string();
+}
+
+formation::OccupancyMap read_map(const Context& ctx, const std::string& path, const YAML::Node& node,
+                                 const std::string& key) {
+  MapReader m(ctx, node, key);
+  if (!node.IsDefined() || !node.IsMap()) ctx.fail(node, key, "expected a map with 'yaml' or 'stage_bitmap'");
+  formation::OccupancyMap map;
+  if (m.has("yaml")) {
+    map = formation::load_map_server_yaml(resolve(path, read_string(ctx, m.child("yaml"), m.key_path("yaml"))));
+  } else if (m.has("stage_bitmap")) {
+    const std::string image = resolve(path, read_string(ctx, m.child("stage_bitmap"), m.key_path("stage_bitmap")));
+    if (!m.has("size_m")) ctx.fail(node, m.key_path("size_m"), "missing ([width, height] of the bitmap in metres)");
+    const Eigen::Vector2d size = read_point(ctx, m.child("size_m"), m.key_path("size_m"));
+    const Eigen::Vector2d centre =
+        m.has("centre_m") ? read_point(ctx, m.child("centre_m"), m.key_path("centre_m")) : Eigen::Vector2d::Zero();
+    map = formation::load_stage_bitmap(image, size, centre);
+  } else {
+    ctx.fail(node, key, "needs 'yaml' (a map_server file) or 'stage_bitmap' (an image with size_m)");
+  }
+  m.finish();
+  return map;
+}
+
+}  // namespace
+
+void check_scenario_geometry(const Scenario& s) {
+  const formation::OccupancyMap& map = s.world_map;
+  const auto where = [](const Eigen::Vector2d& p) {
+    std::ostringstream out;
+    out << "(" << p.x() << ", " << p.y() << ")";
+    return out.str();
+  };
+  if (!map.geometry.contains_point(s.goal_world_m)) {
+    throw ConfigError(s.source, "goal", "lies outside the map, at " + where(s.goal_world_m));
+  }
+  if (map.occupied_at_point(s.goal_world_m)) {
+    throw ConfigError(s.source, "goal", "lies inside a wall, at " + where(s.goal_world_m));
+  }
+  const std::vector<Eigen::Vector2d>& shape = s.formation.shape_offsets_leader_m;
+  std::vector<Eigen::Vector2d> centres;
+  for (std::size_t k = 0; k < shape.size(); ++k) centres.push_back(s.T_world_leader_start.transform_point(shape[k]));
+  const double half_length = 0.5 * s.robot_length_m, half_width = 0.5 * s.robot_width_m;
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    const std::string robot = "robot '" + s.formation.formation.robot_names[k] + "'";
+    // Every cell under the footprint must be free.
+    const formation::Pose2 T_world_robot{centres[k], s.T_world_leader_start.heading_rad};
+    const double step = 0.5 * map.geometry.resolution_m;
+    for (double u = -half_length; u <= half_length + 1e-9; u += step) {
+      for (double v = -half_width; v <= half_width + 1e-9; v += step) {
+        const Eigen::Vector2d p = T_world_robot.transform_point({u, v});
+        if (!map.geometry.contains_point(p)) {
+          throw ConfigError(s.source, "start", robot + " would start outside the map, at " + where(centres[k]));
+        }
+        if (map.occupied_at_point(p)) {
+          throw ConfigError(s.source, "start", robot + " would start inside a wall, at " + where(centres[k]));
+        }
+      }
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      if ((centres[j] - centres[k]).norm() < std::hypot(s.robot_length_m, s.robot_width_m)) {
+        throw ConfigError(s.source, "start",
+                          robot + " would overlap robot '" + s.formation.formation.robot_names[j] +
+                              "' (centres " + std::to_string((centres[j] - centres[k]).norm()) + " m apart)");
+      }
+    }
+  }
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ConfigError(path, "<file>", "cannot be read");
+  std::ostringstream text;
+  text << file.rdbuf();
+  const Context ctx(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(path + ":" + std::to_string(error.mark.line + 1), "<yaml>", "not valid YAML: " + error.msg);
+  }
+  if (!root.IsMap()) ctx.fail(root, "<top level>", "expected a map, got " + describe(root));
+  MapReader r(ctx, root, "");
+  Scenario s;
+  s.source = path;
+  s.name = r.has("name") ? read_string(ctx, r.child("name"), "name") : std::filesystem::path(path).stem().string();
+
+  if (!r.has("map")) ctx.fail(root, "map", "missing");
+  s.world_map = read_map(ctx, path, r.child("map"), "map");
+  s.leader_map = r.has("leader_map") ? read_map(ctx, path, r.child("leader_map"), "leader_map") : s.world_map;
+
+  if (!r.has("formation")) ctx.fail(root, "formation", "missing (the formation config file)");
+  s.formation = formation::load_formation_config(resolve(path, read_string(ctx, r.child("formation"), "formation")));
+  if (s.formation.shape_offsets_leader_m.empty()) {
+    ctx.fail(root["formation"], "formation", "the formation config needs a shape, to place the robots");
+  }
+
+  if (!r.has("start")) ctx.fail(root, "start", "missing ({x_m, y_m, heading_deg})");
+  MapReader start(ctx, r.child("start"), "start");
+  s.T_world_leader_start.translation_m = {start.real("x_m", 0.0, any_value()), start.real("y_m", 0.0, any_value())};
+  s.T_world_leader_start.heading_rad = start.angle_deg("heading_deg", 0.0, between(-360.0, 360.0));
+  start.finish();
+  if (!r.has("goal")) ctx.fail(root, "goal", "missing ([x, y] in metres)");
+  s.goal_world_m = read_point(ctx, r.child("goal"), "goal");
+
+  s.leader_planner = r.choice<LeaderPlanner>(
+      "leader_planner", s.leader_planner,
+      {{"planner_reactor", LeaderPlanner::kPlannerReactor}, {"straight_line", LeaderPlanner::kStraightLine}});
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
+  s.duration_s = r.real("duration_s", s.duration_s, positive());
+  s.physics_step_s = r.real("physics_step_ms", 1000.0 * s.physics_step_s, positive()) / 1000.0;
+  s.control_period_s = r.real("control_period_ms", 1000.0 * s.control_period_s, positive()) / 1000.0;
+  if (s.control_period_s < s.physics_step_s - 1e-12) {
+    ctx.fail(root["control_period_ms"], "control_period_ms", "must not be shorter than physics_step_ms");
+  }
+  s.formation.controller.control_period_s = s.control_period_s;
+  s.verify = r.boolean("verify", true);
+
+  MapReader laser(ctx, r.child("laser"), "laser");
+  s.laser.field_of_view_rad = laser.angle_deg("field_of_view_deg", s.laser.field_of_view_rad, between(1.0, 360.0));
+  s.laser.angle_increment_rad = laser.angle_deg("resolution_deg", s.laser.angle_increment_rad, between(0.1, 10.0));
+  s.laser.max_range_m = laser.real("max_range_m", s.laser.max_range_m, positive());
+  s.laser.range_noise_sigma_m = laser.real("noise_sigma_m", s.laser.range_noise_sigma_m, non_negative());
+  s.laser.T_robot_sensor.translation_m.x() = laser.real("forward_m", s.laser.T_robot_sensor.translation_m.x(), any_value());
+  laser.finish();
+
+  MapReader robot(ctx, r.child("robot"), "robot");
+  s.robot_length_m = robot.real("length_m", s.robot_length_m, positive());
+  s.robot_width_m = robot.real("width_m", s.robot_width_m, positive());
+  s.drive.actuator_time_constant_s = robot.real("actuator_time_constant_s", s.drive.actuator_time_constant_s, positive());
+  robot.finish();
+  // The simulated robots have the limits and dead band the formation config gives the
+  // stack: the controller is tuned for the robots it drives.
+  s.drive.limits = s.formation.motion_limits;
+
+  MapReader localisation(ctx, r.child("localisation"), "localisation");
+  s.localisation.position_sigma_m =
+      localisation.real("position_sigma_m", s.localisation.position_sigma_m, non_negative());
+  s.localisation.heading_sigma_rad =
+      localisation.angle_deg("heading_sigma_deg", s.localisation.heading_sigma_rad, non_negative());
+  localisation.finish();
+
+  MapReader radio(ctx, r.child("radio"), "radio");
+  s.radio.latency_s = radio.real("latency_ms", 1000.0 * s.radio.latency_s, non_negative()) / 1000.0;
+  s.radio.loss_probability = radio.real("loss", s.radio.loss_probability, between(0.0, 1.0));
+  radio.finish();
+
+  const YAML::Node people = r.child("people");
+  if (people.IsDefined()) {
+    if (!people.IsSequence()) ctx.fail(people, "people", "expected a list, got " + describe(people));
+    for (std::size_t k = 0; k < people.size(); ++k) {
+      const std::string key = "people[" + std::to_string(k) + "]";
+      MapReader p(ctx, people[k], key);
+      WalkingPerson person;
+      const YAML::Node path_node = p.child("path");
+      if (!path_node.IsSequence() || path_node.size() == 0) {
+        ctx.fail(path_node.IsDefined() ? path_node : people[k], p.key_path("path"), "expected a list of [x, y] points");
+      }
+      for (std::size_t j = 0; j < path_node.size(); ++j) {
+        person.waypoints_world_m.push_back(read_point(ctx, path_node[j], p.key_path("path[" + std::to_string(j) + "]")));
+      }
+      person.speed_mps = p.real("speed_mps", person.speed_mps, positive());
+      person.radius_m = p.real("radius_m", person.radius_m, positive());
+      person.start_time_s = p.real("start_s", person.start_time_s, non_negative());
+      person.back_and_forth = p.boolean("back_and_forth", false);
+      p.finish();
+      s.people.push_back(person);
+    }
+  }
+  r.finish();
+  check_scenario_geometry(s);
+  return s;
+}
+
+}  // namespace harness

@@ -1,0 +1,71 @@
+// The harness end to end: a run of the default scenario is collision-free, reaches the
+// goal and is reproducible from its seed; a leader driven straight into a wall is caught.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "harness/run/experiment_runner.h"
+#include "harness/run/run_outputs.h"
+#include "harness/scenario/load_scenario.h"
+
+namespace harness {
+namespace {
+
+const std::string kDefault = std::string(FORMATION_SOURCE_DIR) + "/maps/demo/narrowing_corridor.scenario.yaml";
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(HarnessRun, DefaultScenarioIsCollisionFreeAndReachesTheGoal) {
+  const Scenario scenario = load_scenario(kDefault);
+  const RunResult r = run_scenario(scenario);
+  EXPECT_TRUE(r.collision_free) << r.collision_description;
+  EXPECT_TRUE(r.goal_reached) << formation::to_string(r.leader_status);
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  EXPECT_GT(r.min_inter_robot_distance_m, 0.0);
+  EXPECT_LT(r.formation_error_final_m, 0.18);  // shape back within 10 % of the 1.8 m rest width
+  ASSERT_EQ(r.robots.size(), 3u);
+  for (const RobotFigures& f : r.robots) {
+    EXPECT_GT(f.path_length_m, 20.0);
+    EXPECT_LE(f.max_v_mps, scenario.drive.limits.max_forward_mps + 1e-12);
+  }
+  EXPECT_EQ(r.trajectory.size(), 3u * r.control_cycles);
+}
+
+TEST(HarnessRun, SameSeedGivesTheSameTrajectoryFileByteForByte) {
+  Scenario scenario = load_scenario(kDefault);
+  scenario.duration_s = 25.0;  // through the taper into the narrow part
+  const std::string dir = (std::filesystem::temp_directory_path() / ("formation_run_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  const auto& names = scenario.formation.formation.robot_names;
+  write_trajectory_csv(run_scenario(scenario), names, dir + "/a.csv");
+  write_trajectory_csv(run_scenario(scenario), names, dir + "/b.csv");
+  scenario.seed = 2;
+  write_trajectory_csv(run_scenario(scenario), names, dir + "/c.csv");
+  EXPECT_EQ(file_text(dir + "/a.csv"), file_text(dir + "/b.csv"));
+  EXPECT_NE(file_text(dir + "/a.csv"), file_text(dir + "/c.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
+  Scenario scenario = load_scenario(kDefault);
+  // A straight-line attraction knows nothing of walls: aimed past the narrowing's wall,
+  // the leader drives into it.
+  scenario.leader_planner = LeaderPlanner::kStraightLine;
+  scenario.goal_world_m = {12.0, 2.5};  // beyond the wall, still inside the map
+  const RunResult r = run_scenario(scenario);
+  EXPECT_FALSE(r.collision_free);
+  EXPECT_NE(r.collision_description.find("leader"), std::string::npos) << r.collision_description;
+  EXPECT_EQ(r.min_clearance_m, 0.0);
+}
+
+}  // namespace
+}  // namespace harness

@@ -1,0 +1,133 @@
+// Scenario files: the bundled default loads, and every kind of bad input is rejected with
+// the file, key and value named.
+#include "harness/scenario/load_scenario.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+namespace harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDemo = std::string(FORMATION_SOURCE_DIR) + "/maps/demo/";
+
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("formation_scenarios_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A scenario using the bundled map and triangle, with `extra` lines and `start`/`goal`.
+  std::string write(const std::string& body) {
+    const std::string path = (dir_ / "s.yaml").string();
+    std::ofstream(path) << "map: {yaml: " << kDemo << "narrowing_corridor.yaml}\n"
+                        << "formation: " << FORMATION_SOURCE_DIR << "/plugin/config/triangle.yaml\n"
+                        << body;
+    return path;
+  }
+
+  void expect_rejected(const std::string& body, const std::vector<std::string>& parts) {
+    const std::string path = write(body);
+    try {
+      load_scenario(path);
+      FAIL() << "accepted:\n" << body;
+    } catch (const formation::ConfigError& error) {
+      const std::string message = error.what();
+      for (const std::string& part : parts) {
+        EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+      }
+    }
+  }
+
+  fs::path dir_;
+};
+
+const char* const kGood = "start: {x_m: 0, y_m: 0, heading_deg: 0}\ngoal: [25, 0]\n";
+
+TEST_F(ScenarioFiles, BundledDefaultLoads) {
+  const Scenario s = load_scenario(kDemo + "narrowing_corridor.scenario.yaml");
+  EXPECT_EQ(s.name, "narrowing-corridor");
+  EXPECT_EQ(s.formation.formation.robot_count(), 3u);
+  EXPECT_EQ(s.goal_world_m, Eigen::Vector2d(25.0, 0.0));
+  EXPECT_DOUBLE_EQ(s.physics_step_s, 0.01);
+  EXPECT_DOUBLE_EQ(s.control_period_s, 0.1);
+  EXPECT_DOUBLE_EQ(s.formation.controller.control_period_s, 0.1);
+  EXPECT_DOUBLE_EQ(s.radio.latency_s, 0.02);
+  EXPECT_NEAR(s.localisation.heading_sigma_rad, 0.5 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(s.laser.beam_count(), 181u);
+}
+
+TEST_F(ScenarioFiles, ReadsPeopleAndModels) {
+  const Scenario s = load_scenario(write(std::string(kGood) + R"(
+seed: 42
+radio: {latency_ms: 100, loss: 0.25}
+people:
+  - {path: [[5, 1], [5, -1]], speed_mps: 0.8, back_and_forth: true}
+)"));
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_DOUBLE_EQ(s.radio.loss_probability, 0.25);
+  ASSERT_EQ(s.people.size(), 1u);
+  EXPECT_TRUE(s.people[0].back_and_forth);
+  EXPECT_EQ(s.people[0].waypoints_world_m.size(), 2u);
+}
+
+TEST_F(ScenarioFiles, RejectsBadMapsAndFiles) {
+  EXPECT_THROW(load_scenario((dir_ / "none.yaml").string()), formation::ConfigError);
+  const std::string path = (dir_ / "s.yaml").string();
+  std::ofstream(path) << "map: {yaml: missing.yaml}\n";
+  EXPECT_THROW(load_scenario(path), formation::ConfigError);
+  std::ofstream(path) << "formation: x.yaml\n";
+  try {
+    load_scenario(path);
+    FAIL();
+  } catch (const formation::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("map: missing"), std::string::npos) << e.what();
+  }
+  expect_rejected(std::string(kGood) + "map_extra: 1\n", {"map_extra", "unknown key"});
+}
+
+TEST_F(ScenarioFiles, RejectsStartsAndGoalsThatCannotBe) {
+  expect_rejected("start: {x_m: 0, y_m: 0}\ngoal: [80, 0]\n", {"goal", "outside the map"});
+  expect_rejected("start: {x_m: 0, y_m: 0}\ngoal: [12, 1.5]\n", {"goal", "inside a wall"});
+  expect_rejected("start: {x_m: 12, y_m: 0}\ngoal: [25, 0]\n", {"start", "inside a wall"});  // in the narrowing
+  expect_rejected("start: {x_m: 0, y_m: 1.2}\ngoal: [25, 0]\n", {"start", "robot 'left'", "inside a wall"});
+}
+
+TEST_F(ScenarioFiles, RejectsRobotsThatWouldStartOverlapping) {
+  const std::string formation = (dir_ / "tight.yaml").string();
+  std::ofstream(formation) << "formation: {robots: [a, b], leader: a, shape: {a: [0, 0], b: [-0.4, 0]}, "
+                              "links: [{robots: [a, b]}]}\n";
+  const std::string path = (dir_ / "s.yaml").string();
+  std::ofstream(path) << "map: {yaml: " << kDemo << "narrowing_corridor.yaml}\nformation: " << formation << "\n"
+                      << kGood;
+  try {
+    load_scenario(path);
+    FAIL();
+  } catch (const formation::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("would overlap robot 'a'"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ScenarioFiles, RejectsBadValues) {
+  expect_rejected(std::string(kGood) + "physics_step_ms: 0\n", {"physics_step_ms", "must be > 0"});
+  expect_rejected(std::string(kGood) + "physics_step_ms: 20\ncontrol_period_ms: 10\n",
+                  {"control_period_ms", "shorter than physics_step_ms"});
+  expect_rejected(std::string(kGood) + "radio: {loss: 1.5}\n", {"radio.loss", "[0, 1]", "1.5"});
+  expect_rejected(std::string(kGood) + "laser: {noise_sigma_m: -0.1}\n", {"laser.noise_sigma_m", "-0.1"});
+  expect_rejected(std::string(kGood) + "leader_planner: magic\n", {"leader_planner", "'magic'"});
+  expect_rejected(std::string(kGood) + "verify: maybe\n", {"verify", "true or false", "'maybe'"});
+  expect_rejected(std::string(kGood) + "duration_s: long\n", {"duration_s", "'long'"});
+  expect_rejected(std::string(kGood) + "people: [{path: [], speed_mps: 1}]\n", {"people[0].path"});
+  expect_rejected("goal: [25, 0]\n", {"start", "missing"});
+}
+
+}  // namespace
+}  // namespace harness
