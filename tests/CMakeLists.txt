@@ -52,6 +52,12 @@ if(FORMATION_BUILD_TESTS)
     integration/closed_loop_test.cpp
     integration/leader_navigation_test.cpp)
 
+  # formation-harness's exit statuses and its refusal to overwrite results.
+  add_test(NAME HarnessCommandLine
+           COMMAND ${CMAKE_COMMAND} -DHARNESS=$<TARGET_FILE:formation-harness> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/harness_cli
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/harness_cli.cmake)
+
   # cmake --install gives another project a working find_package(FormationStack).
   add_test(NAME InstallAndConsume
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -21,7 +21,7 @@ struct EnvironmentForceOptions {
   /// Widens each influence zone by this much beyond both segment ends [m], >= 0.
   /// Open point decided here: the paper's zone (margin 0) is the strip swept orthogonally
   /// to the segment, which leaves blind spots at convex corners and door jambs, where the
-  /// robot lies in no segment's zone and nothing holds it off the corner (formation-demo
+  /// robot lies in no segment's zone and nothing holds it off the corner (the controller demo
   /// drove robots into the corners of a narrowing with margin 0). 0.3 m, a Pioneer's half
   /// width plus 5 cm, covers a corner for as long as the body can touch it.
   double influence_zone_margin_m = 0.3;

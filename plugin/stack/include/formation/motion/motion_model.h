@@ -17,7 +17,7 @@ namespace formation {
 /// StructureGains. h sets how hard a side force turns the robot: with h = 0.05 m one
 /// newton turns it at about 0.1 rad/s at steady state. With h = d = 0.2 m a side force of
 /// 3.6 N already saturated the yaw rate, and followers squeezed into a narrow corridor
-/// turned into its walls faster than they could brake (formation-demo showed contact).
+/// turned into its walls faster than they could brake (the controller demo showed contact).
 struct MotionModelParameters {
   /// m: robot mass [kg], > 0.
   double mass_kg = 12.0;

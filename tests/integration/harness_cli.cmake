@@ -1,0 +1,41 @@
+# formation-harness's exit statuses: 0 for a good run, 2 for bad input and for results
+# that would be overwritten without --force.
+# Arguments: -DHARNESS=... -DSOURCE_DIR=... -DWORK_DIR=...
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(expect_exit expected)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL ${expected})
+    message(FATAL_ERROR "expected exit ${expected}, got ${code} from: ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_stderr "${err}" PARENT_SCOPE)
+endfunction()
+
+expect_exit(0 "${HARNESS}" --help)
+expect_exit(0 "${HARNESS}" run --help)
+
+# A scenario whose goal lies in a wall: bad input, the message names the key.
+file(WRITE "${WORK_DIR}/bad.yaml"
+  "map: {yaml: ${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml}\n"
+  "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
+  "start: {x_m: 0, y_m: 0}\ngoal: [12, 1.5]\n")
+expect_exit(2 "${HARNESS}" run "${WORK_DIR}/bad.yaml" --out "${WORK_DIR}/bad")
+if(NOT last_stderr MATCHES "goal: lies inside a wall")
+  message(FATAL_ERROR "message does not name the goal: ${last_stderr}")
+endif()
+expect_exit(2 "${HARNESS}" run "${WORK_DIR}/missing.yaml" --out "${WORK_DIR}/bad")
+
+# A short good run exits 0; running again into the same directory needs --force.
+file(WRITE "${WORK_DIR}/short.yaml"
+  "map: {yaml: ${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml}\n"
+  "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
+  "start: {x_m: 0, y_m: 0}\ngoal: [3, 0]\nduration_s: 30\n")
+expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run")
+foreach(output trajectory.csv metrics.json)
+  if(NOT EXISTS "${WORK_DIR}/run/${output}")
+    message(FATAL_ERROR "${output} was not written")
+  endif()
+endforeach()
+expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run")
+expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run" --force)
