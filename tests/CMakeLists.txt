@@ -46,7 +46,7 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(verify_test PRIVATE harness_verify)
   formation_test(scenario_test unit/scenario/load_scenario_test.cpp)
   target_link_libraries(scenario_test PRIVATE harness_scenario)
-  formation_test(harness_run_test integration/harness_run_test.cpp)
+  formation_test(harness_run_test integration/harness_run_test.cpp integration/verify_recording_test.cpp)
   target_link_libraries(harness_run_test PRIVATE harness_run)
   formation_test(closed_loop_test
     integration/closed_loop_test.cpp

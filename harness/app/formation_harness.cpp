@@ -15,6 +15,7 @@
 
 #include "harness/run/experiment_runner.h"
 #include "harness/run/run_outputs.h"
+#include "harness/run/verify_recording.h"
 #include "harness/scenario/load_scenario.h"
 
 namespace {
@@ -44,7 +45,33 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
   run->add_flag("--force", force, "overwrite results already in --out");
+  CLI::App* verify = app.add_subcommand(
+      "verify", "re-check a recorded run (trajectory.csv) against its scenario's map, independently of the run");
+  std::string run_dir;
+  verify->add_option("dir", run_dir, "a directory written by 'run'")->required();
   CLI11_PARSE(app, argc, argv);
+
+  if (verify->parsed()) {
+    namespace fs = std::filesystem;
+    try {
+      const harness::RecordedRun recorded = harness::read_metrics_json((fs::path(run_dir) / "metrics.json").string());
+      const harness::Scenario scenario = harness::load_scenario(recorded.scenario_file);
+      const harness::RecordingVerdict verdict =
+          harness::verify_recording(scenario, (fs::path(run_dir) / "trajectory.csv").string());
+      std::printf("%s: %zu recorded poses re-checked: %s; min clearance %.3f m, min distance between robots %.3f m\n",
+                  run_dir.c_str(), verdict.samples,
+                  verdict.collision_free ? "collision-free" : verdict.first_contact.c_str(), verdict.min_clearance_m,
+                  verdict.min_inter_robot_distance_m);
+      if (verdict.collision_free != recorded.collision_free) {
+        std::printf("note: the run itself recorded collision_free = %s (it checks every physics step, and people)\n",
+                    recorded.collision_free ? "true" : "false");
+      }
+      return verdict.collision_free ? 0 : 1;
+    } catch (const formation::ConfigError& error) {
+      std::cerr << "formation-harness: " << error.what() << "\n";
+      return 2;
+    }
+  }
 
   harness::Scenario scenario;
   try {

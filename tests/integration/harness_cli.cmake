@@ -39,3 +39,7 @@ foreach(output trajectory.csv metrics.json)
 endforeach()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run")
 expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run" --force)
+
+# verify re-checks the recording: 0 when collision-free, 2 without a recording.
+expect_exit(0 "${HARNESS}" verify "${WORK_DIR}/run")
+expect_exit(2 "${HARNESS}" verify "${WORK_DIR}/nothing-here")

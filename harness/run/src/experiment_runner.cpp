@@ -66,6 +66,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
 
   RunResult result;
   result.scenario = scenario.name;
+  result.scenario_file = scenario.source;
   result.seed = scenario.seed;
   result.min_clearance_m = kInfinity;
   result.min_inter_robot_distance_m = kInfinity;
@@ -217,6 +218,14 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
     result.sim_time_s = after_time;
   }
 
+  // A run that stopped between control cycles (at a contact) records where it stopped, so
+  // the recording ends on the poses that touched.
+  if (!result.trajectory.empty() && result.trajectory.back().time_s < result.sim_time_s - 1e-9) {
+    for (formation::RobotIndex k = 0; k < n; ++k) {
+      result.trajectory.push_back(
+          {result.sim_time_s, k, robots[k].pose(), robots[k].last_command(), robots[k].velocity(), clearance[k]});
+    }
+  }
   if (planner) result.replans = planner->status().replans;
   if (result.control_cycles > 0) {
     result.formation_error_rms_m = std::sqrt(formation_error_sum_sq / static_cast<double>(result.control_cycles));

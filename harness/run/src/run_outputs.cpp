@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formation/config/config_error.h"
+
 namespace harness {
 namespace {
 
@@ -41,6 +43,7 @@ void write_trajectory_csv(const RunResult& result, const std::vector<std::string
 void write_metrics_json(const RunResult& r, const std::string& path) {
   nlohmann::ordered_json j;
   j["scenario"] = r.scenario;
+  j["scenario_file"] = r.scenario_file;
   j["seed"] = r.seed;
   j["collision_free"] = r.collision_free;
   j["goal_reached"] = r.goal_reached;
@@ -75,6 +78,27 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
   std::ofstream out = open_for_writing(path);
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error(path + ": writing failed");
+}
+
+RecordedRun read_metrics_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw formation::ConfigError(path, "<file>", "cannot be read");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw formation::ConfigError(path, "<json>", std::string("not valid JSON: ") + e.what());
+  }
+  RecordedRun run;
+  if (!j.contains("scenario_file") || !j["scenario_file"].is_string()) {
+    throw formation::ConfigError(path, "scenario_file", "missing or not a string");
+  }
+  if (!j.contains("collision_free") || !j["collision_free"].is_boolean()) {
+    throw formation::ConfigError(path, "collision_free", "missing or not true/false");
+  }
+  run.scenario_file = j["scenario_file"].get<std::string>();
+  run.collision_free = j["collision_free"].get<bool>();
+  return run;
 }
 
 }  // namespace harness

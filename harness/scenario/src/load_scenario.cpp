@@ -100,7 +100,7 @@ Scenario load_scenario(const std::string& path) {
   if (!root.IsMap()) ctx.fail(root, "<top level>", "expected a map, got " + describe(root));
   MapReader r(ctx, root, "");
   Scenario s;
-  s.source = path;
+  s.source = std::filesystem::absolute(path).lexically_normal().string();
   s.name = r.has("name") ? read_string(ctx, r.child("name"), "name") : std::filesystem::path(path).stem().string();
 
   if (!r.has("map")) ctx.fail(root, "map", "missing");

@@ -6,7 +6,8 @@
 
 namespace harness {
 
-/// Writes trajectory.csv: one row per robot and control cycle, columns time_s, robot, x_m,
+/// Writes trajectory.csv: one row per robot and control cycle (and, for a run stopped by a
+/// contact, a last row per robot at the physics step where it stopped), columns time_s, robot, x_m,
 /// y_m, theta_rad, cmd_v_mps, cmd_w_radps, v_mps, w_radps, clearance_m (the clearance at
 /// the last physics step; inf before the first), fixed formatting, so two runs of the
 /// same scenario and seed give identical files. Throws std::runtime_error when the file
@@ -16,5 +17,14 @@ void write_trajectory_csv(const RunResult& result, const std::vector<std::string
 
 /// Writes metrics.json: the verdict and every figure of RunResult, keys in a fixed order.
 void write_metrics_json(const RunResult& result, const std::string& path);
+
+/// What a metrics.json written by write_metrics_json says of its run: the scenario file
+/// and the recorded verdict. Throws formation::ConfigError naming the file and key when it
+/// is missing or malformed.
+struct RecordedRun {
+  std::string scenario_file;
+  bool collision_free = false;
+};
+RecordedRun read_metrics_json(const std::string& path);
 
 }  // namespace harness

@@ -12,7 +12,7 @@
 
 namespace harness {
 
-/// One robot at one control cycle, as trajectory.csv records it.
+/// One robot at one control cycle (or where a run stopped), as trajectory.csv records it.
 struct TrajectorySample {
   double time_s = 0.0;
   std::size_t robot = 0;
@@ -35,6 +35,8 @@ struct RobotFigures {
 /// ones that differ between two runs of the same scenario and seed.
 struct RunResult {
   std::string scenario;
+  /// The scenario file, absolute, so `formation-harness verify` can find the map again.
+  std::string scenario_file;
   std::uint64_t seed = 0;
   bool collision_free = true;
   bool goal_reached = false;
