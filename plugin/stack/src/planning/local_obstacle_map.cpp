@@ -1,5 +1,7 @@
 #include "formation/planning/local_obstacle_map.h"
 
+#include <limits>
+
 #include "formation/planning/inflation.h"
 #include "formation/planning/scan_rays.h"
 
@@ -61,8 +63,11 @@ void LocalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_rob
     // Clear the cells the beam crossed, stopping a cell short of the return so a wall
     // seen at a grazing angle is not erased by its own beams.
     const double clear_until = ray.ends_on_return ? ray.length_m - 1.5 * window_.resolution_m() : ray.length_m;
+    CellIndex last{std::numeric_limits<int>::min(), 0};
     for (double s = 0.0; s < clear_until; s += step_m) {
       const CellIndex c = window_.cell_of(ray.origin_world_m + s * ray.direction_world);
+      if (c == last) continue;  // half-cell steps visit most cells twice
+      last = c;
       if (!window_.contains(c)) break;
       if (c != hit_cell) set_occupied(c, false, flipped);
     }
