@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -17,8 +20,28 @@
 #include "harness/run/run_outputs.h"
 #include "harness/run/verify_recording.h"
 #include "harness/scenario/load_scenario.h"
+#include "harness/scenario/quick_scenario.h"
 
 namespace {
+
+// Parses "a,b,c" into exactly `count` numbers; throws ConfigError naming the option.
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  for (std::string field; std::getline(in, field, ',');) {
+    char* end = nullptr;
+    const double value = std::strtod(field.c_str(), &end);
+    if (field.empty() || *end != '\0' || !std::isfinite(value)) {
+      throw formation::ConfigError("<command line>", option, "expected a number, got '" + field + "'");
+    }
+    values.push_back(value);
+  }
+  if (values.size() != count) {
+    throw formation::ConfigError("<command line>", option,
+                                 "expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  }
+  return values;
+}
 
 // A progress bar on a terminal; nothing when standard error is not one.
 void show_progress(double fraction) {
@@ -38,10 +61,22 @@ int main(int argc, char** argv) {
   CLI::App app{"Run formation scenarios in simulation and verify that they are collision-free."};
   app.require_subcommand(1);
   CLI::App* run = app.add_subcommand("run", "run a scenario and write trajectory.csv and metrics.json");
-  std::string scenario_path, out_dir;
+  std::string scenario_path, out_dir, map_path, start_text, goal_text, shape_name = "triangle";
   std::int64_t seed = -1;
+  int robot_count = 3;
+  double spacing_m = 1.5;
   bool force = false;
-  run->add_option("scenario", scenario_path, "scenario file (YAML)")->required();
+  run->add_option("scenario", scenario_path, "scenario file (YAML); or give --map, --start and --goal");
+  CLI::Option* map_option = run->add_option("--map", map_path, "quick mode: a map_server YAML map");
+  run->add_option("--start", start_text, "quick mode: the leader's start X,Y,THETA_DEG [m, m, deg]")->needs(map_option);
+  run->add_option("--goal", goal_text, "quick mode: the goal X,Y [m]")->needs(map_option);
+  run->add_option("--formation", shape_name, "quick mode: triangle, line, wedge or column")
+      ->check(CLI::IsMember({"triangle", "line", "wedge", "column"}))
+      ->capture_default_str();
+  run->add_option("--robots", robot_count, "quick mode: number of robots")->check(CLI::Range(2, 100))->capture_default_str();
+  run->add_option("--spacing", spacing_m, "quick mode: spacing between robots [m]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
   run->add_flag("--force", force, "overwrite results already in --out");
@@ -75,7 +110,21 @@ int main(int argc, char** argv) {
 
   harness::Scenario scenario;
   try {
-    scenario = harness::load_scenario(scenario_path);
+    if (!map_path.empty()) {
+      if (!scenario_path.empty()) throw formation::ConfigError("<command line>", "scenario", "give a scenario file or --map, not both");
+      const std::vector<double> start = parse_numbers(start_text, 3, "--start");
+      const std::vector<double> goal = parse_numbers(goal_text, 2, "--goal");
+      const std::map<std::string, harness::QuickShape> shapes{{"triangle", harness::QuickShape::kTriangle},
+                                                              {"line", harness::QuickShape::kLine},
+                                                              {"wedge", harness::QuickShape::kWedge},
+                                                              {"column", harness::QuickShape::kColumn}};
+      scenario = harness::quick_scenario(map_path, {start[0], start[1], start[2]}, {goal[0], goal[1]},
+                                         shapes.at(shape_name), robot_count, spacing_m);
+    } else if (!scenario_path.empty()) {
+      scenario = harness::load_scenario(scenario_path);
+    } else {
+      throw formation::ConfigError("<command line>", "scenario", "give a scenario file, or --map with --start and --goal");
+    }
   } catch (const formation::ConfigError& error) {
     std::cerr << "formation-harness: " << error.what() << "\n";
     return 2;

@@ -40,6 +40,17 @@ endforeach()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run")
 expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run" --force)
 
+# Quick mode: a map, a start and a goal; bad values are bad input.
+expect_exit(0 "${HARNESS}" run --map "${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml" --start 0,0,0 --goal 3,0
+            --formation wedge --robots 3 --spacing 1.2 --out "${WORK_DIR}/quick")
+expect_exit(2 "${HARNESS}" run --map "${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml" --start 0,0 --goal 3,0
+            --out "${WORK_DIR}/quick2")
+if(NOT last_stderr MATCHES "--start")
+  message(FATAL_ERROR "message does not name --start: ${last_stderr}")
+endif()
+expect_exit(2 "${HARNESS}" run --map "${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml" --start 0,1.9,0 --goal 3,0
+            --out "${WORK_DIR}/quick3")
+
 # verify re-checks the recording: 0 when collision-free, 2 without a recording.
 expect_exit(0 "${HARNESS}" verify "${WORK_DIR}/run")
 expect_exit(2 "${HARNESS}" verify "${WORK_DIR}/nothing-here")
