@@ -42,8 +42,9 @@ if(FORMATION_BUILD_TESTS)
   formation_test(sim_models_test
     unit/sim/world_models_test.cpp
     unit/sim/sensor_models_test.cpp)
-  formation_test(verify_test unit/verify/collision_world_test.cpp)
-  target_link_libraries(verify_test PRIVATE harness_verify)
+  formation_test(verify_test unit/verify/collision_world_test.cpp unit/verify/octomap_export_test.cpp)
+  target_include_directories(verify_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(verify_test PRIVATE harness_verify ${OCTOMAP_LIBRARIES})
   formation_test(scenario_test unit/scenario/load_scenario_test.cpp unit/scenario/quick_scenario_test.cpp)
   target_link_libraries(scenario_test PRIVATE harness_scenario)
   formation_test(harness_run_test integration/harness_run_test.cpp integration/verify_recording_test.cpp)

@@ -21,6 +21,7 @@
 #include "harness/run/verify_recording.h"
 #include "harness/scenario/load_scenario.h"
 #include "harness/scenario/quick_scenario.h"
+#include "harness/verify/octomap_export.h"
 
 namespace {
 
@@ -80,6 +81,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
   run->add_flag("--force", force, "overwrite results already in --out");
+  bool write_octomap = false;
+  run->add_flag("--octomap", write_octomap, "also write the environment as an OctoMap (environment.bt, for octovis)");
   CLI::App* verify = app.add_subcommand(
       "verify", "re-check a recorded run (trajectory.csv) against its scenario's map, independently of the run");
   std::string run_dir;
@@ -149,6 +152,7 @@ int main(int argc, char** argv) {
   try {
     harness::write_trajectory_csv(result, scenario.formation.formation.robot_names, (out / "trajectory.csv").string());
     harness::write_metrics_json(result, (out / "metrics.json").string());
+    if (write_octomap) harness::write_environment_octree(scenario.world_map, 2.0, (out / "environment.bt").string());
   } catch (const std::exception& e) {
     std::cerr << "formation-harness: " << e.what() << "\n";
     return 2;
