@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -42,6 +43,31 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
                                  "expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
   }
   return values;
+}
+
+// Draws report.md and report.html with scripts/make-report (Debian's python3 and
+// matplotlib), found beside an installed executable or in the source tree it was built
+// from. A missing script or interpreter is reported, and the run's verdict stands.
+void draw_report(const char* executable, const std::string& run_dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path self = fs::canonical(fs::path(executable), error);
+  const std::vector<fs::path> candidates{self.parent_path() / "../share/formation/scripts/make-report",
+                                         fs::path(FORMATION_SOURCE_DIR) / "scripts/make-report"};
+  for (const fs::path& script : candidates) {
+    if (!fs::exists(script)) continue;
+    const auto quoted = [](const std::string& s) {
+      std::string q = "'";
+      for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    const std::string command = "/usr/bin/python3 " + quoted(script.string()) + " " + quoted(run_dir) + " > /dev/null";
+    if (std::system(command.c_str()) != 0) {
+      std::fprintf(stderr, "formation-harness: the report was not drawn (%s failed)\n", script.string().c_str());
+    }
+    return;
+  }
+  std::fprintf(stderr, "formation-harness: scripts/make-report not found; no report drawn\n");
 }
 
 // A progress bar on a terminal; nothing when standard error is not one.
@@ -81,6 +107,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
   run->add_flag("--force", force, "overwrite results already in --out");
+  bool no_report = false;
+  run->add_flag("--no-report", no_report, "do not draw report.md and report.html (scripts/make-report)");
   bool write_octomap = false;
   run->add_flag("--octomap", write_octomap, "also write the environment as an OctoMap (environment.bt, for octovis)");
   CLI::App* verify = app.add_subcommand(
@@ -157,6 +185,7 @@ int main(int argc, char** argv) {
     std::cerr << "formation-harness: " << e.what() << "\n";
     return 2;
   }
+  if (!no_report) draw_report(argv[0], out.string());
   std::printf("%s: %s, %s, %.1f s simulated in %.2f s (%.0f x real time)\n", scenario.name.c_str(),
               result.goal_reached ? "goal reached" : formation::to_string(result.leader_status),
               result.collision_free ? "collision-free" : result.collision_description.c_str(), result.sim_time_s,

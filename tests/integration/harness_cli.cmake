@@ -32,7 +32,7 @@ file(WRITE "${WORK_DIR}/short.yaml"
   "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
   "start: {x_m: 0, y_m: 0}\ngoal: [3, 0]\nduration_s: 30\n")
 expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run")
-foreach(output trajectory.csv metrics.json)
+foreach(output trajectory.csv metrics.json report.md report.html map.png follower_speed.png speeds.png clearance.png)
   if(NOT EXISTS "${WORK_DIR}/run/${output}")
     message(FATAL_ERROR "${output} was not written")
   endif()

@@ -67,6 +67,9 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   RunResult result;
   result.scenario = scenario.name;
   result.scenario_file = scenario.source;
+  result.map_image = scenario.world_map.image_path;
+  result.map_resolution_m = scenario.world_map.geometry.resolution_m;
+  result.map_origin_m = scenario.world_map.geometry.origin_world_m;
   result.seed = scenario.seed;
   result.min_clearance_m = kInfinity;
   result.min_inter_robot_distance_m = kInfinity;

@@ -44,6 +44,9 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
   nlohmann::ordered_json j;
   j["scenario"] = r.scenario;
   j["scenario_file"] = r.scenario_file;
+  j["map"] = {{"image", r.map_image},
+              {"resolution_m", r.map_resolution_m},
+              {"origin_m", {r.map_origin_m.x(), r.map_origin_m.y()}}};
   j["seed"] = r.seed;
   j["collision_free"] = r.collision_free;
   j["goal_reached"] = r.goal_reached;

@@ -37,6 +37,10 @@ struct RunResult {
   std::string scenario;
   /// The scenario file, absolute, so `formation-harness verify` can find the map again.
   std::string scenario_file;
+  /// The world map's image and placement, for reports that draw it.
+  std::string map_image;
+  double map_resolution_m = 0.0;
+  Eigen::Vector2d map_origin_m = Eigen::Vector2d::Zero();
   std::uint64_t seed = 0;
   bool collision_free = true;
   bool goal_reached = false;
