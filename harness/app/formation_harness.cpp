@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
   run->add_flag("--force", force, "overwrite results already in --out");
+  double physics_step_ms = -1.0, control_period_ms = -1.0;
+  bool no_verify = false;
+  run->add_option("--physics-step-ms", physics_step_ms, "physics step, replacing the scenario's [ms]")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--control-period-ms", control_period_ms, "control period, replacing the scenario's [ms]")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--no-verify", no_verify, "skip the FCL verification (for speed comparisons)");
   bool no_report = false;
   run->add_flag("--no-report", no_report, "do not draw report.md and report.html (scripts/make-report)");
   bool write_octomap = false;
@@ -161,6 +168,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
+  if (physics_step_ms > 0.0) scenario.physics_step_s = physics_step_ms / 1000.0;
+  if (control_period_ms > 0.0) {
+    scenario.control_period_s = control_period_ms / 1000.0;
+    scenario.formation.controller.control_period_s = scenario.control_period_s;
+  }
+  if (scenario.control_period_s < scenario.physics_step_s - 1e-12) {
+    std::cerr << "formation-harness: the control period (" << 1000.0 * scenario.control_period_s
+              << " ms) must not be shorter than the physics step (" << 1000.0 * scenario.physics_step_s << " ms)\n";
+    return 2;
+  }
+  if (no_verify) scenario.verify = false;
 
   namespace fs = std::filesystem;
   const fs::path out(out_dir);
@@ -188,12 +206,14 @@ int main(int argc, char** argv) {
   if (!no_report) draw_report(argv[0], out.string());
   std::printf("%s: %s, %s, %.1f s simulated in %.2f s (%.0f x real time)\n", scenario.name.c_str(),
               result.goal_reached ? "goal reached" : formation::to_string(result.leader_status),
-              result.collision_free ? "collision-free" : result.collision_description.c_str(), result.sim_time_s,
+              !result.verified ? "not verified" : result.collision_free ? "collision-free" : result.collision_description.c_str(),
+              result.sim_time_s,
               result.wall_time_s, result.real_time_factor);
   if (std::isfinite(result.min_clearance_m)) {
     std::printf("min clearance %.3f m (%s at t = %.1f s), formation error rms %.3f m, final %.3f m\n",
                 result.min_clearance_m, result.min_clearance_robot.c_str(), result.min_clearance_time_s,
                 result.formation_error_rms_m, result.formation_error_final_m);
   }
-  return result.goal_reached && result.collision_free ? 0 : 1;
+  // Unverified runs (--no-verify) are judged on the goal alone.
+  return result.goal_reached && (result.collision_free || !result.verified) ? 0 : 1;
 }

@@ -51,6 +51,12 @@ endif()
 expect_exit(2 "${HARNESS}" run --map "${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml" --start 0,1.9,0 --goal 3,0
             --out "${WORK_DIR}/quick3")
 
+# The overrides: a control period shorter than the physics step is bad input.
+expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/over" --physics-step-ms 50
+            --control-period-ms 20)
+expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/fast" --physics-step-ms 100
+            --control-period-ms 100 --no-verify --no-report)
+
 # verify re-checks the recording: 0 when collision-free, 2 without a recording.
 expect_exit(0 "${HARNESS}" verify "${WORK_DIR}/run")
 expect_exit(2 "${HARNESS}" verify "${WORK_DIR}/nothing-here")

@@ -71,6 +71,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   result.map_resolution_m = scenario.world_map.geometry.resolution_m;
   result.map_origin_m = scenario.world_map.geometry.origin_world_m;
   result.seed = scenario.seed;
+  result.verified = scenario.verify;
   result.min_clearance_m = kInfinity;
   result.min_inter_robot_distance_m = kInfinity;
   for (formation::RobotIndex k = 0; k < n; ++k) {

@@ -48,7 +48,8 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
               {"resolution_m", r.map_resolution_m},
               {"origin_m", {r.map_origin_m.x(), r.map_origin_m.y()}}};
   j["seed"] = r.seed;
-  j["collision_free"] = r.collision_free;
+  j["verified"] = r.verified;
+  j["collision_free"] = r.verified ? nlohmann::ordered_json(r.collision_free) : nlohmann::ordered_json(nullptr);
   j["goal_reached"] = r.goal_reached;
   j["time_to_goal_s"] = r.goal_reached ? nlohmann::ordered_json(r.time_to_goal_s) : nlohmann::ordered_json(nullptr);
   j["leader_status"] = formation::to_string(r.leader_status);
@@ -96,11 +97,11 @@ RecordedRun read_metrics_json(const std::string& path) {
   if (!j.contains("scenario_file") || !j["scenario_file"].is_string()) {
     throw formation::ConfigError(path, "scenario_file", "missing or not a string");
   }
-  if (!j.contains("collision_free") || !j["collision_free"].is_boolean()) {
-    throw formation::ConfigError(path, "collision_free", "missing or not true/false");
+  if (!j.contains("collision_free") || !(j["collision_free"].is_boolean() || j["collision_free"].is_null())) {
+    throw formation::ConfigError(path, "collision_free", "missing, or not true, false or null (unverified)");
   }
   run.scenario_file = j["scenario_file"].get<std::string>();
-  run.collision_free = j["collision_free"].get<bool>();
+  run.collision_free = j["collision_free"].is_boolean() && j["collision_free"].get<bool>();
   return run;
 }
 

@@ -42,6 +42,8 @@ struct RunResult {
   double map_resolution_m = 0.0;
   Eigen::Vector2d map_origin_m = Eigen::Vector2d::Zero();
   std::uint64_t seed = 0;
+  /// False when the run was made without verification: collision_free then claims nothing.
+  bool verified = true;
   bool collision_free = true;
   bool goal_reached = false;
   double time_to_goal_s = -1.0;  ///< -1 when not reached
