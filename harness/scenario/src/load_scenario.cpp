@@ -86,18 +86,8 @@ void check_scenario_geometry(const Scenario& s) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path, "<file>", "cannot be read");
-  std::ostringstream text;
-  text << file.rdbuf();
+  const YAML::Node root = load_yaml_map(path);
   const Context ctx(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(path + ":" + std::to_string(error.mark.line + 1), "<yaml>", "not valid YAML: " + error.msg);
-  }
-  if (!root.IsMap()) ctx.fail(root, "<top level>", "expected a map, got " + describe(root));
   MapReader r(ctx, root, "");
   Scenario s;
   s.source = std::filesystem::absolute(path).lexically_normal().string();

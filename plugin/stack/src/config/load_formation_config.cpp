@@ -336,15 +336,7 @@ void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOpti
 
 FormationConfig parse_formation_config(const std::string& yaml_text, const std::string& source_name) {
   const Context ctx(source_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(source_name + ":" + std::to_string(error.mark.line + 1), "<yaml>",
-                      "not valid YAML: " + error.msg);
-  }
-  if (!root.IsMap()) ctx.fail(root, "<top level>", "expected a map, got " + describe(root));
-
+  const YAML::Node root = parse_yaml_map(yaml_text, source_name);
   FormationConfig config;
   MapReader top(ctx, root, "");
   read_formation(ctx, top.child("formation"), &config);
@@ -361,11 +353,7 @@ FormationConfig parse_formation_config(const std::string& yaml_text, const std::
 }
 
 FormationConfig load_formation_config(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path, "<file>", "cannot be read");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_formation_config(text.str(), path);
+  return parse_formation_config(read_text_file(path), path);
 }
 
 }  // namespace formation

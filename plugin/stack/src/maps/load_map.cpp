@@ -56,18 +56,8 @@ OccupancyGrid OccupancyMap::to_occupancy_grid() const {
 }
 
 OccupancyMap load_map_server_yaml(const std::string& yaml_path) {
-  std::ifstream file(yaml_path);
-  if (!file) throw ConfigError(yaml_path, "<file>", "cannot be read");
-  std::ostringstream text;
-  text << file.rdbuf();
+  const YAML::Node root = load_yaml_map(yaml_path);
   const Context ctx(yaml_path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(yaml_path + ":" + std::to_string(error.mark.line + 1), "<yaml>", "not valid YAML: " + error.msg);
-  }
-  if (!root.IsMap()) ctx.fail(root, "<top level>", "expected a map, got " + describe(root));
   MapReader r(ctx, root, "");
 
   const YAML::Node image_node = r.child("image");

@@ -6,6 +6,7 @@
 // include it, never other headers.
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -186,5 +187,30 @@ inline Eigen::Vector2d read_point(const Context& ctx, const YAML::Node& node, co
   }
   return {read_real(ctx, node[0], key + "[0]"), read_real(ctx, node[1], key + "[1]")};
 }
+
+/// Parses YAML text whose top level must be a map; `source` names it in errors (the YAML
+/// error's line is given).
+inline YAML::Node parse_yaml_map(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(source + ":" + std::to_string(error.mark.line + 1), "<yaml>", "not valid YAML: " + error.msg);
+  }
+  if (!root.IsMap()) Context(source).fail(root, "<top level>", "expected a map, got " + describe(root));
+  return root;
+}
+
+/// The whole text of the file at `path`; throws ConfigError when it cannot be read.
+inline std::string read_text_file(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ConfigError(path, "<file>", "cannot be read");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+/// Reads the file at `path` and parses it as parse_yaml_map() does.
+inline YAML::Node load_yaml_map(const std::string& path) { return parse_yaml_map(read_text_file(path), path); }
 
 }  // namespace formation::yaml_reader
