@@ -1,5 +1,6 @@
 #include "formation/planning/global_obstacle_map.h"
 
+#include "formation/planning/grid_traversal.h"
 #include "formation/planning/scan_rays.h"
 
 #include <algorithm>
@@ -58,17 +59,16 @@ void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<
 
 void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped) {
   const GridGeometry& g = geometry();
-  const double step_m = 0.5 * g.resolution_m;
   for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) {
     const CellIndex hit_cell = g.cell_of(ray.origin_world_m + ray.length_m * ray.direction_world);
     // Cells the beam crossed, up to a cell short of the return, lose evidence.
     const double clear_until = ray.length_m - (ray.ends_on_return ? g.resolution_m : 0.0);
-    CellIndex last{std::numeric_limits<int>::min(), 0};
-    for (double s = 0.0; s < clear_until; s += step_m) {
-      const CellIndex c = g.cell_of(ray.origin_world_m + s * ray.direction_world);
-      if (c == last || c == hit_cell) continue;
-      last = c;
-      add_evidence(c, -1, flipped);
+    if (clear_until > 0.0) {
+      traverse_cells(g.origin_world_m, g.resolution_m, ray.origin_world_m, ray.direction_world, clear_until,
+                     [&](const CellIndex& c, double) {
+                       if (c != hit_cell) add_evidence(c, -1, flipped);
+                       return true;
+                     });
     }
     if (ray.ends_on_return) add_evidence(hit_cell, +1, flipped);
   });

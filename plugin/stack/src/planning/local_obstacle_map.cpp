@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "formation/planning/grid_traversal.h"
 #include "formation/planning/inflation.h"
 #include "formation/planning/scan_rays.h"
 
@@ -57,19 +58,19 @@ void LocalObstacleMap::move_to(const CellIndex& min_cell, std::vector<CellIndex>
 
 void LocalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot,
                                  std::vector<CellIndex>* flipped) {
-  const double step_m = 0.5 * window_.resolution_m();
   for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) {
     const CellIndex hit_cell = window_.cell_of(ray.origin_world_m + ray.length_m * ray.direction_world);
     // Clear the cells the beam crossed, stopping a cell short of the return so a wall
     // seen at a grazing angle is not erased by its own beams.
     const double clear_until = ray.ends_on_return ? ray.length_m - 1.5 * window_.resolution_m() : ray.length_m;
-    CellIndex last{std::numeric_limits<int>::min(), 0};
-    for (double s = 0.0; s < clear_until; s += step_m) {
-      const CellIndex c = window_.cell_of(ray.origin_world_m + s * ray.direction_world);
-      if (c == last) continue;  // half-cell steps visit most cells twice
-      last = c;
-      if (!window_.contains(c)) break;
-      if (c != hit_cell) set_occupied(c, false, flipped);
+    if (clear_until > 0.0) {
+      // The rolling window's cells are anchored at the world origin.
+      traverse_cells(Eigen::Vector2d::Zero(), window_.resolution_m(), ray.origin_world_m, ray.direction_world,
+                     clear_until, [&](const CellIndex& c, double) {
+                       if (!window_.contains(c)) return false;
+                       if (c != hit_cell) set_occupied(c, false, flipped);
+                       return true;
+                     });
     }
     if (ray.ends_on_return) set_occupied(hit_cell, true, flipped);
   });
