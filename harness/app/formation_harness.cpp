@@ -169,10 +169,7 @@ int main(int argc, char** argv) {
   }
   if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
   if (physics_step_ms > 0.0) scenario.physics_step_s = physics_step_ms / 1000.0;
-  if (control_period_ms > 0.0) {
-    scenario.control_period_s = control_period_ms / 1000.0;
-    scenario.formation.controller.control_period_s = scenario.control_period_s;
-  }
+  if (control_period_ms > 0.0) scenario.control_period_s = control_period_ms / 1000.0;
   if (scenario.control_period_s < scenario.physics_step_s - 1e-12) {
     std::cerr << "formation-harness: the control period (" << 1000.0 * scenario.control_period_s
               << " ms) must not be shorter than the physics step (" << 1000.0 * scenario.physics_step_s << " ms)\n";

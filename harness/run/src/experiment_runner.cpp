@@ -30,7 +30,9 @@ double person_distance_m(const OrientedBox& box, const Eigen::Vector2d& centre, 
 
 RunResult run_scenario(const Scenario& scenario, const std::function<void(double)>& progress) {
   const Clock::time_point wall_start = Clock::now();
-  const formation::FormationConfig& config = scenario.formation;
+  // The scenario's control period drives the controllers, whatever the config file says.
+  formation::FormationConfig config = scenario.formation;
+  config.controller.control_period_s = scenario.control_period_s;
   const formation::FormationSpec& spec = config.formation;
   const std::size_t n = spec.robot_count();
   const formation::RobotIndex leader = spec.leader;
@@ -86,6 +88,19 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   };
   std::vector<formation::ControlOutput> outputs(n);
   std::vector<double> clearance(n, kInfinity);
+  // Wall clearance of each robot and distance of each pair at the poses before the current
+  // physics step: measured by the step before, they gate the continuous checks without
+  // being queried again.
+  std::vector<double> wall_clearance(n, kInfinity);
+  std::vector<double> pair_distance(n * n, kInfinity);
+  if (collision) {
+    for (formation::RobotIndex a = 0; a < n; ++a) {
+      wall_clearance[a] = collision->clearance_m(footprint(robots[a].pose()));
+      for (formation::RobotIndex b = a + 1; b < n; ++b) {
+        pair_distance[a * n + b] = CollisionWorld::distance_between(footprint(robots[a].pose()), footprint(robots[b].pose()));
+      }
+    }
+  }
   double formation_error_sum_sq = 0.0;
   const std::size_t steps_per_cycle =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(scenario.control_period_s / scenario.physics_step_s)));
@@ -172,7 +187,8 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       figures.max_w_radps = std::max(figures.max_w_radps, std::abs(robots[k].velocity().angular_radps));
       if (!collision) continue;
       const OrientedBox box = footprint(pose);
-      double nearest = collision->clearance_m(box);
+      const double walls = collision->clearance_m(box);
+      double nearest = walls;
       for (std::size_t p = 0; p < people_after.size(); ++p) {
         nearest = std::min(nearest, person_distance_m(box, people_after[p], scenario.people[p].radius_m));
       }
@@ -187,9 +203,10 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       // The continuous check, only where the clearance does not already prove the motion
       // clear of the walls.
       bool hit = nearest <= 0.0;
-      if (!hit && collision->clearance_m(footprint(before[k])) <= sweep_reach_m(footprint(before[k]), pose)) {
+      if (!hit && wall_clearance[k] <= sweep_reach_m(footprint(before[k]), pose)) {
         hit = collision->sweep(footprint(before[k]), pose).collides;
       }
+      wall_clearance[k] = walls;
       if (hit && result.collision_free) {
         result.collision_free = false;
         result.collision_description = "robot '" + spec.robot_names[k] + "' touched a wall or person at t = " +
@@ -205,11 +222,12 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
           const double reach = sweep_reach_m(footprint(before[a]), robots[a].pose()) +
                                sweep_reach_m(footprint(before[b]), robots[b].pose());
           bool hit = d <= 0.0;
-          if (!hit && CollisionWorld::distance_between(footprint(before[a]), footprint(before[b])) <= reach) {
+          if (!hit && pair_distance[a * n + b] <= reach) {
             hit = CollisionWorld::sweep_pair(footprint(before[a]), robots[a].pose(), footprint(before[b]),
                                              robots[b].pose())
                       .collides;
           }
+          pair_distance[a * n + b] = d;
           if (hit && result.collision_free) {
             result.collision_free = false;
             result.collision_description = "robots '" + spec.robot_names[a] + "' and '" + spec.robot_names[b] +

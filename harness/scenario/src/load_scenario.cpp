@@ -121,7 +121,6 @@ Scenario load_scenario(const std::string& path) {
   if (s.control_period_s < s.physics_step_s - 1e-12) {
     ctx.fail(root["control_period_ms"], "control_period_ms", "must not be shorter than physics_step_ms");
   }
-  s.formation.controller.control_period_s = s.control_period_s;
   s.verify = r.boolean("verify", true);
 
   MapReader laser(ctx, r.child("laser"), "laser");

@@ -13,7 +13,11 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
       self_(self),
       scan_pipeline_(config.scan),
       motion_(config.motion_model, config.motion_limits),
-      endpoints_(config.formation.robot_count()) {
+      endpoints_(config.formation.robot_count()),
+      linked_(config.formation.robot_count(), false) {
+  for (RobotIndex k = 0; k < config_.formation.robot_count(); ++k) {
+    linked_[k] = k != self && config_.formation.linked(self, k);
+  }
   for (const TorsionalLink& link : config_.formation.torsional_links) {
     has_torsional_link_ |= link.a == self || link.b == self;
   }
@@ -77,8 +81,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   bool any_linked_fresh = false;
   for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
     endpoints_[k].reset();
-    if (k == self_) continue;
-    if (!spec.linked(self_, k)) continue;
+    if (!linked_[k]) continue;
     if (is_fresh(input.team[k], input.now_s)) {
       const RobotState& mate = *input.team[k];
       endpoints_[k] = LinkEndpoint{mate.T_world_robot.translation_m, mate.velocity_world_mps()};
@@ -87,7 +90,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
       diag.stale_teammates.push_back(k);
     }
   }
-  if (torsion_needs_leader && !leader_fresh && !spec.linked(self_, spec.leader)) {
+  if (torsion_needs_leader && !leader_fresh && !linked_[spec.leader]) {
     diag.stale_teammates.push_back(spec.leader);
   }
   if (!diag.stale_teammates.empty() && options.stale_teammate_policy == StaleTeammatePolicy::kBrake) {

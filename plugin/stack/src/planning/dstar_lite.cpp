@@ -57,14 +57,13 @@ DStarLite::Cost DStarLite::edge_cost(const CellIndex& from, const CellIndex& to)
   return kSideCost;
 }
 
-std::vector<CellIndex> DStarLite::neighbours(const CellIndex& c) const {
-  std::vector<CellIndex> out;
-  out.reserve(8);
+DStarLite::Neighbours DStarLite::neighbours(const CellIndex& c) const {
+  Neighbours out;
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       if (dx == 0 && dy == 0) continue;
       const CellIndex n{c.x + dx, c.y + dy};
-      if (window_.contains(n)) out.push_back(n);
+      if (window_.contains(n)) out.cells[out.count++] = n;
     }
   }
   return out;

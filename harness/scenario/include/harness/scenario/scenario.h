@@ -37,6 +37,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   double duration_s = 120.0;
   double physics_step_s = 0.01;
+  /// The controllers' period in the run, replacing the formation config's [s].
   double control_period_s = 0.1;
   LaserModel laser;
   DriveModel drive;

@@ -75,6 +75,7 @@ class FormationController {
   std::optional<double> last_cycle_s_;
   bool has_torsional_link_ = false;
   std::vector<std::optional<LinkEndpoint>> endpoints_;
+  std::vector<bool> linked_;  // linked_[k]: a link joins this robot and robot k
 };
 
 }  // namespace formation

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -80,7 +81,14 @@ class DStarLite {
   void push(const CellIndex& c);
   void reset_slot(std::size_t slot);
   CellIndex world_cell_of_slot(std::size_t slot) const;
-  std::vector<CellIndex> neighbours(const CellIndex& c) const;
+  /// Up to 8 neighbours, without allocating: this runs in the search's inner loop.
+  struct Neighbours {
+    std::array<CellIndex, 8> cells;
+    int count = 0;
+    const CellIndex* begin() const { return cells.data(); }
+    const CellIndex* end() const { return cells.data() + count; }
+  };
+  Neighbours neighbours(const CellIndex& c) const;
 
   const RollingWindow& window_;
   std::function<bool(const CellIndex&)> blocked_;
