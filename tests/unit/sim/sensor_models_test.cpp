@@ -39,7 +39,7 @@ TEST(SimulatedLaser, SeesWallsRobotsAndPeopleAtTheirTrueRanges) {
   SimulatedLaser laser(noiseless(), component_generator(1, 1));
   const std::vector<OrientedBox> robots{{formation::Pose2{{2.0, 0.0}, 0.0}, 0.5, 0.5}};
   const std::vector<Eigen::Vector2d> people{{0.0, 3.0}};
-  const formation::LaserScan scan = laser.scan(formation::Pose2{}, 1.5, world, robots, people, 0.25);
+  const formation::LaserScan scan = laser.scan(formation::Pose2{}, 1.5, world, robots, kNoOwnBody, people, 0.25);
   ASSERT_EQ(scan.ranges_m.size(), 181u);
   EXPECT_EQ(scan.stamp_s, 1.5);
   EXPECT_NEAR(scan.ranges_m[90], 1.75, 1e-9);   // ahead: the robot's near face
@@ -53,7 +53,7 @@ TEST(SimulatedLaser, NoEchoReadsMaxRange) {
   LaserModel model = noiseless();
   model.max_range_m = 3.0;
   SimulatedLaser laser(model, component_generator(1, 1));
-  const formation::LaserScan scan = laser.scan(formation::Pose2{}, 0.0, world, {}, {}, 0.25);
+  const formation::LaserScan scan = laser.scan(formation::Pose2{}, 0.0, world, {}, kNoOwnBody, {}, 0.25);
   for (const double r : scan.ranges_m) EXPECT_EQ(r, 3.0);
 }
 
@@ -65,7 +65,7 @@ TEST(SimulatedLaser, NoiseHasItsDeviationAndFollowsTheSeed) {
   double sum = 0.0, sum_sq = 0.0;
   int n = 0;
   for (int k = 0; k < 200; ++k) {
-    const formation::LaserScan scan = laser.scan(formation::Pose2{}, 0.0, world, {}, {}, 0.25);
+    const formation::LaserScan scan = laser.scan(formation::Pose2{}, 0.0, world, {}, kNoOwnBody, {}, 0.25);
     const double error = scan.ranges_m[90] - 4.95;
     sum += error;
     sum_sq += error * error;
@@ -75,9 +75,56 @@ TEST(SimulatedLaser, NoiseHasItsDeviationAndFollowsTheSeed) {
   EXPECT_NEAR(mean, 0.0, 4.0 * 0.02 / std::sqrt(n));
   EXPECT_NEAR(sigma, 0.02, 0.004);
   SimulatedLaser a(model, component_generator(7, 1)), b(model, component_generator(7, 1)), c(model, component_generator(8, 1));
-  const auto sa = a.scan(formation::Pose2{}, 0.0, world, {}, {}, 0.25);
-  EXPECT_EQ(sa.ranges_m, b.scan(formation::Pose2{}, 0.0, world, {}, {}, 0.25).ranges_m);
-  EXPECT_NE(sa.ranges_m, c.scan(formation::Pose2{}, 0.0, world, {}, {}, 0.25).ranges_m);
+  const auto sa = a.scan(formation::Pose2{}, 0.0, world, {}, kNoOwnBody, {}, 0.25);
+  EXPECT_EQ(sa.ranges_m, b.scan(formation::Pose2{}, 0.0, world, {}, kNoOwnBody, {}, 0.25).ranges_m);
+  EXPECT_NE(sa.ranges_m, c.scan(formation::Pose2{}, 0.0, world, {}, kNoOwnBody, {}, 0.25).ranges_m);
+}
+
+// Every beam tested against every body and person, as the culled scan must read.
+std::vector<double> brute_force_ranges(const LaserModel& model, const formation::Pose2& T_world_robot,
+                                       const GridWorld& world, const std::vector<OrientedBox>& bodies,
+                                       std::size_t own_body, const std::vector<Eigen::Vector2d>& people,
+                                       double radius_m) {
+  const formation::Pose2 T_world_sensor = T_world_robot.compose(model.T_robot_sensor);
+  std::vector<double> ranges;
+  for (std::size_t k = 0; k < model.beam_count(); ++k) {
+    const double angle = T_world_sensor.heading_rad - 0.5 * model.field_of_view_rad + k * model.angle_increment_rad;
+    const Eigen::Vector2d origin = T_world_sensor.translation_m, direction(std::cos(angle), std::sin(angle));
+    double range = world.ray_distance_m(origin, direction, model.max_range_m);
+    for (std::size_t j = 0; j < bodies.size(); ++j) {
+      if (j != own_body) range = std::min(range, bodies[j].ray_distance_m(origin, direction));
+    }
+    for (const Eigen::Vector2d& centre : people) {
+      range = std::min(range, ray_circle_distance_m(origin, direction, centre, radius_m));
+    }
+    ranges.push_back(range < model.max_range_m ? range : model.max_range_m);
+  }
+  return ranges;
+}
+
+TEST(SimulatedLaser, CulledScanReadsWhatTestingEveryBeamReads) {
+  const GridWorld world(box_room());
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> coordinate(-4.0, 4.0), heading(-M_PI, M_PI);
+  for (const double field_of_view : {M_PI, 2.0 * M_PI - M_PI / 180.0}) {
+    LaserModel model = noiseless();
+    model.field_of_view_rad = field_of_view;
+    model.max_range_m = 5.0;
+    model.T_robot_sensor = formation::Pose2{{0.16, 0.0}, 0.0};
+    for (int scene = 0; scene < 200; ++scene) {
+      std::vector<OrientedBox> bodies;
+      for (int j = 0; j < 12; ++j) bodies.push_back({formation::Pose2{{coordinate(random), coordinate(random)}, heading(random)}, 0.51, 0.5});
+      std::vector<Eigen::Vector2d> people;
+      for (int j = 0; j < 4; ++j) people.emplace_back(coordinate(random), coordinate(random));
+      SimulatedLaser laser(model, component_generator(1, 1));
+      const formation::LaserScan scan = laser.scan(bodies[0].T_world_box, 0.0, world, bodies, 0, people, 0.25);
+      const std::vector<double> expected = brute_force_ranges(model, bodies[0].T_world_box, world, bodies, 0, people, 0.25);
+      ASSERT_EQ(scan.ranges_m.size(), expected.size());
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        ASSERT_NEAR(scan.ranges_m[k], expected[k], 1e-9) << "scene " << scene << ", beam " << k;
+      }
+    }
+  }
 }
 
 DriveModel unlimited_drive() {

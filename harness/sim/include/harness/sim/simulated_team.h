@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "formation/common/laser_scan.h"
+#include "formation/common/robot_state.h"
+#include "harness/sim/diff_drive_robot.h"
+#include "harness/sim/grid_world.h"
+#include "harness/sim/oriented_box.h"
+#include "harness/sim/radio.h"
+#include "harness/sim/simulated_laser.h"
+
+namespace harness {
+
+/// How every robot of a team is simulated.
+struct TeamModels {
+  DriveModel drive;
+  LaserModel laser;
+  LocalisationModel localisation;
+  RadioModel radio;
+  double robot_length_m = 0.51;  ///< footprint, a Pioneer 3-AT's [m]
+  double robot_width_m = 0.50;
+};
+
+/// The simulated robots of one run: bodies, lasers, localisation and the radio between
+/// them, each component with its own generator from the run's seed. One control cycle is
+/// localise_and_exchange(), then scan() and command() per robot; between cycles,
+/// physics_step(). The harness's runner and the simulator benchmark both drive it.
+class SimulatedTeam {
+ public:
+  /// Robot k starts at `T_world_robot_start[k]`.
+  SimulatedTeam(const std::vector<formation::Pose2>& T_world_robot_start, const TeamModels& models, std::uint64_t seed);
+
+  std::size_t size() const { return robots_.size(); }
+  const DiffDriveRobot& robot(formation::RobotIndex k) const { return robots_[k]; }
+  /// Robot k's footprint where it is now.
+  OrientedBox footprint(formation::RobotIndex k) const { return footprint_at(robots_[k].pose()); }
+  OrientedBox footprint_at(const formation::Pose2& T_world_robot) const {
+    return OrientedBox{T_world_robot, models_.robot_length_m, models_.robot_width_m};
+  }
+
+  /// Every robot localises at `now_s` [s] and broadcasts its estimate; then the radio
+  /// delivers what has arrived by `now_s`. Returns the estimates, by robot.
+  const std::vector<formation::RobotState>& localise_and_exchange(double now_s);
+  /// The teammates' states robot k has received so far (see Radio::received_by).
+  const std::vector<std::optional<formation::RobotState>>& received_by(formation::RobotIndex k) const {
+    return radio_.received_by(k);
+  }
+
+  /// Robot k's laser scan at `now_s` of the walls, the other robots where they are now, and
+  /// the people at `people_centres` (cylinders of `person_radius_m`).
+  formation::LaserScan scan(formation::RobotIndex k, double now_s, const GridWorld& world,
+                            const std::vector<Eigen::Vector2d>& people_centres, double person_radius_m);
+
+  /// Robot k holds `command` until the next one.
+  void command(formation::RobotIndex k, const formation::VelocityCommand& command) { robots_[k].command(command); }
+
+  /// Advances every robot by `dt_s` [s].
+  void physics_step(double dt_s);
+
+ private:
+  TeamModels models_;
+  std::vector<DiffDriveRobot> robots_;
+  std::vector<SimulatedLaser> lasers_;
+  std::vector<std::mt19937_64> localisation_generators_;
+  Radio radio_;
+  std::vector<formation::RobotState> estimates_;
+  std::vector<OrientedBox> bodies_;  // footprints since the last physics step
+  bool bodies_current_ = false;
+};
+
+}  // namespace harness
