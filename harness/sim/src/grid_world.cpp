@@ -13,6 +13,14 @@ GridWorld::GridWorld(const formation::OccupancyMap& map)
   for (std::size_t i = 0; i < map.cells.size(); ++i) {
     occupied_[i] = map.cells[i] == formation::CellOccupancy::kOccupied ? 1 : 0;
   }
+  block_columns_ = (geometry_.width + kBlockCells - 1) / kBlockCells;
+  block_rows_ = (geometry_.height + kBlockCells - 1) / kBlockCells;
+  block_occupied_.assign(static_cast<std::size_t>(block_columns_) * block_rows_, 0);
+  for (int y = 0; y < geometry_.height; ++y) {
+    for (int x = 0; x < geometry_.width; ++x) {
+      if (occupied({x, y})) block_occupied_[(y / kBlockCells) * block_columns_ + x / kBlockCells] = 1;
+    }
+  }
 }
 
 double GridWorld::ray_distance_m(const Eigen::Vector2d& origin_world_m, const Eigen::Vector2d& direction_world,
@@ -38,14 +46,36 @@ double GridWorld::ray_distance_m(const Eigen::Vector2d& origin_world_m, const Ei
   // Nudge the entry point inside the map, so the first cell is the one entered.
   const double nudge = t_enter > 0.0 ? 1e-9 : 0.0;
   const Eigen::Vector2d entry = origin_world_m + (t_enter + nudge) * direction_world;
-  double hit = kInfinity;
-  formation::traverse_cells(geometry_.origin_world_m, r, entry, direction_world, t_exit - t_enter - nudge,
-                            [&](const formation::CellIndex& c, double t_m) {
-                              if (!geometry_.contains(c)) return false;
-                              if (occupied_[geometry_.linear(c)] == 0) return true;
-                              hit = t_enter + nudge + t_m;
-                              return false;
-                            });
+  const double length = t_exit - t_enter - nudge;
+  double hit = kInfinity;  // from the entry point [m]
+  formation::traverse_cells(
+      geometry_.origin_world_m, r * kBlockCells, entry, direction_world, length,
+      [&](const formation::CellIndex& block, double t_block_m) {
+        if (block.x < 0 || block.y < 0 || block.x >= block_columns_ || block.y >= block_rows_) return false;
+        if (block_occupied_[block.y * block_columns_ + block.x] == 0) return true;
+        // Cell by cell through this block. The walk starts on the block's boundary, where
+        // rounding may place its first cell in the block before: only a cell outside the
+        // block after one inside ends it (or two outside before any inside).
+        bool inside = false, done = false;
+        int outside = 0;
+        formation::traverse_cells(geometry_.origin_world_m, r, entry + t_block_m * direction_world, direction_world,
+                                  length - t_block_m, [&](const formation::CellIndex& c, double t_m) {
+                                    const bool in_block = c.x >= 0 && c.y >= 0 && c.x / kBlockCells == block.x &&
+                                                          c.y / kBlockCells == block.y;
+                                    if (!in_block) return !inside && ++outside < 3;
+                                    inside = true;
+                                    if (!geometry_.contains(c)) {
+                                      done = true;
+                                      return false;
+                                    }
+                                    if (occupied_[geometry_.linear(c)] == 0) return true;
+                                    hit = t_block_m + t_m;
+                                    done = true;
+                                    return false;
+                                  });
+        return !done;
+      });
+  hit += t_enter + nudge;
   // A hit computed from a nudged entry at the map's edge is the edge itself.
   return hit <= max_range_m ? (t_enter > 0.0 && hit - t_enter < 2e-9 ? t_enter : hit) : kInfinity;
 }

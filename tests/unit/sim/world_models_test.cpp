@@ -1,8 +1,11 @@
 // The simulated world: exact grid ray casting, people on scripted paths, robot boxes.
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
+#include "formation/planning/grid_traversal.h"
 #include "harness/sim/grid_world.h"
 #include "harness/sim/oriented_box.h"
 #include "harness/sim/walking_person.h"
@@ -38,6 +41,67 @@ TEST(GridWorld, RaysHitTheFirstOccupiedCellsBoundaryExactly) {
   // From outside the map, the ray enters it and still finds the wall.
   EXPECT_NEAR(world.ray_distance_m({-1.0, 1.0}, {1.0, 0.0}, 8.0), 2.5, 1e-12);
   EXPECT_FALSE(world.occupied_at({0.35, 0.35}));  // the unknown cell
+}
+
+// A 90 x 70 map of 0.05 m cells with random blocks, some cells unknown.
+formation::OccupancyMap random_blocks(unsigned seed) {
+  formation::OccupancyMap map;
+  map.geometry.origin_world_m = {-1.0, 0.5};
+  map.geometry.resolution_m = 0.05;
+  map.geometry.width = 90;
+  map.geometry.height = 70;
+  map.cells.assign(90 * 70, formation::CellOccupancy::kFree);
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> x(0, 89), y(0, 69), size(1, 12);
+  for (int block = 0; block < 14; ++block) {
+    const int x0 = x(random), y0 = y(random), sx = size(random), sy = size(random);
+    for (int j = y0; j < std::min(70, y0 + sy); ++j) {
+      for (int i = x0; i < std::min(90, x0 + sx); ++i) map.cells[map.geometry.linear({i, j})] = formation::CellOccupancy::kOccupied;
+    }
+  }
+  for (int k = 0; k < 50; ++k) map.cells[map.geometry.linear({x(random), y(random)})] = formation::CellOccupancy::kUnknown;
+  return map;
+}
+
+// Every cell walked from an origin inside the map: what the block-skipping ray caster must
+// read.
+double walked_ray_distance_m(const formation::OccupancyMap& map, const Eigen::Vector2d& origin,
+                             const Eigen::Vector2d& direction, double max_range_m) {
+  const formation::GridGeometry& g = map.geometry;
+  double hit = std::numeric_limits<double>::infinity();
+  formation::traverse_cells(g.origin_world_m, g.resolution_m, origin, direction, max_range_m,
+                            [&](const formation::CellIndex& c, double t_m) {
+                              if (!g.contains(c)) return false;
+                              if (map.cells[g.linear(c)] != formation::CellOccupancy::kOccupied) return true;
+                              hit = t_m;
+                              return false;
+                            });
+  return hit <= max_range_m ? hit : std::numeric_limits<double>::infinity();
+}
+
+TEST(GridWorld, BlockSkippingRaysHitWhereWalkingEveryCellHits) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const formation::OccupancyMap map = random_blocks(seed);
+    const GridWorld world(map);
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> x(-0.99, 3.49), y(0.51, 3.99), angle(-M_PI, M_PI), range(0.5, 8.0);
+    int hits = 0;
+    for (int ray = 0; ray < 1000; ++ray) {
+      const Eigen::Vector2d origin(x(random), y(random));
+      // Every eighth ray runs along a grid line or a diagonal, where rounding bites.
+      const double a = ray % 8 == 0 ? (ray / 8 % 8) * M_PI / 4.0 : angle(random), max_range = range(random);
+      const Eigen::Vector2d direction(std::cos(a), std::sin(a));
+      const double expected = walked_ray_distance_m(map, origin, direction, max_range);
+      const double got = world.ray_distance_m(origin, direction, max_range);
+      if (std::isinf(expected)) {
+        EXPECT_TRUE(std::isinf(got)) << "seed " << seed << " ray " << ray << ": " << got;
+      } else {
+        ++hits;
+        EXPECT_NEAR(got, expected, 1e-9) << "seed " << seed << " ray " << ray;
+      }
+    }
+    EXPECT_GT(hits, 300);
+  }
 }
 
 TEST(WalkingPerson, WalksItsPathAtItsSpeedThenStands) {

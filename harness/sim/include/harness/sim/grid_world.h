@@ -12,6 +12,8 @@ namespace harness {
 /// and robots hit. Unknown cells are free. Outside the map there is nothing.
 class GridWorld {
  public:
+  static constexpr int kBlockCells = 8;
+
   explicit GridWorld(const formation::OccupancyMap& map);
 
   const formation::GridGeometry& geometry() const { return geometry_; }
@@ -21,15 +23,21 @@ class GridWorld {
   bool occupied_at(const Eigen::Vector2d& p_world_m) const { return occupied(geometry_.cell_of(p_world_m)); }
 
   /// Distance from `origin_world_m` along the unit `direction_world` to the first occupied
-  /// cell's boundary, exactly (cell traversal in the manner of Amanatides and Woo), or
-  /// +inf when none lies within `max_range_m` [m]. A ray starting inside an occupied cell
-  /// hits at 0.
+  /// cell's boundary, exactly, or +inf when none lies within `max_range_m` [m]. A ray
+  /// starting inside an occupied cell hits at 0.
+  ///
+  /// The ray walks blocks of kBlockCells x kBlockCells cells (Amanatides and Woo's
+  /// traversal), and walks cell by cell only through the blocks that hold an occupied
+  /// cell; the result is that of walking every cell (a test checks).
   double ray_distance_m(const Eigen::Vector2d& origin_world_m, const Eigen::Vector2d& direction_world,
                         double max_range_m) const;
 
  private:
   formation::GridGeometry geometry_;
   std::vector<std::uint8_t> occupied_;
+  int block_columns_ = 0;
+  int block_rows_ = 0;
+  std::vector<std::uint8_t> block_occupied_;  // by block, row-major: 1 when any cell is occupied
 };
 
 }  // namespace harness
