@@ -1,0 +1,81 @@
+"""A map image in the map_server convention, drawn in world metres.
+
+Pixels are free (254) or occupied (0); row 0 is the image's top, the map's largest y. The
+image is written as binary PGM beside a map_server YAML file that places it in the world.
+"""
+import os
+
+
+class MapImage:
+    """A width_m x height_m area from (origin_x, origin_y) [m], at `resolution` m a pixel."""
+
+    def __init__(self, origin_x, origin_y, width_m, height_m, resolution):
+        self.origin_x, self.origin_y = origin_x, origin_y
+        self.resolution = resolution
+        self.width = int(round(width_m / resolution))
+        self.height = int(round(height_m / resolution))
+        self.occupied = bytearray(self.width * self.height)  # 1 = occupied, by (row, column)
+
+    def centre(self, row, column):
+        """World coordinates [m] of a pixel's centre."""
+        return (self.origin_x + (column + 0.5) * self.resolution,
+                self.origin_y + (self.height - 1 - row + 0.5) * self.resolution)
+
+    def paint(self, predicate, occupied=True):
+        """Sets every pixel whose centre satisfies predicate(x, y) to `occupied`."""
+        value = 1 if occupied else 0
+        for row in range(self.height):
+            for column in range(self.width):
+                if predicate(*self.centre(row, column)):
+                    self.occupied[row * self.width + column] = value
+
+    def _pixel_range(self, x0, y0, x1, y1):
+        r = self.resolution
+        c0 = max(0, int(round((min(x0, x1) - self.origin_x) / r)))
+        c1 = min(self.width, int(round((max(x0, x1) - self.origin_x) / r)))
+        top = self.origin_y + self.height * r
+        r0 = max(0, int(round((top - max(y0, y1)) / r)))
+        r1 = min(self.height, int(round((top - min(y0, y1)) / r)))
+        return r0, r1, c0, c1
+
+    def rectangle(self, x0, y0, x1, y1, occupied=True):
+        """Sets the pixels of the axis-aligned rectangle between the two corners [m]."""
+        r0, r1, c0, c1 = self._pixel_range(x0, y0, x1, y1)
+        value = 1 if occupied else 0
+        for row in range(r0, r1):
+            self.occupied[row * self.width + c0:row * self.width + c1] = bytes([value]) * max(0, c1 - c0)
+
+    def disc(self, cx, cy, radius, occupied=True):
+        """Sets the pixels whose centres lie within `radius` of (cx, cy) [m]."""
+        r0, r1, c0, c1 = self._pixel_range(cx - radius, cy - radius, cx + radius, cy + radius)
+        value = 1 if occupied else 0
+        for row in range(r0, r1):
+            for column in range(c0, c1):
+                x, y = self.centre(row, column)
+                if (x - cx) ** 2 + (y - cy) ** 2 <= radius * radius:
+                    self.occupied[row * self.width + column] = value
+
+    def border(self, thickness):
+        """Walls `thickness` [m] thick along the image's four edges."""
+        x1 = self.origin_x + self.width * self.resolution
+        y1 = self.origin_y + self.height * self.resolution
+        x0, y0, t = self.origin_x, self.origin_y, thickness
+        self.rectangle(x0, y0, x1, y0 + t)
+        self.rectangle(x0, y1 - t, x1, y1)
+        self.rectangle(x0, y0, x0 + t, y1)
+        self.rectangle(x1 - t, y0, x1, y1)
+
+    def write(self, folder, name, description):
+        """Writes folder/name.pgm and folder/name.yaml, the YAML headed by `description`."""
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, name + ".pgm"), "wb") as out:
+            out.write(b"P5\n%d %d\n255\n" % (self.width, self.height))
+            out.write(bytes(0 if v else 254 for v in self.occupied))
+        with open(os.path.join(folder, name + ".yaml"), "w") as out:
+            for line in description.strip().splitlines():
+                out.write(("# " + line).rstrip() + "\n")
+            out.write("image: %s.pgm\n" % name)
+            out.write("resolution: %g\n" % self.resolution)
+            out.write("origin: [%g, %g, 0.0]\n" % (self.origin_x, self.origin_y))
+            out.write("negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+        print("wrote", os.path.join(folder, name + ".pgm"))

@@ -1,0 +1,130 @@
+// The simulator's speed, against the figures of Stage 4.3 that the harness issue gives.
+//
+// BM_WanderingTeam is Stage's setting: N Pioneers with 180-beam 8 m SICK lasers wandering a
+// 16 m cave (maps/benchmark/cave, ours, of the size of Stage's cave bitmap), 100 ms steps,
+// one thread, no verification. One iteration is one 100 ms step of every robot: localise,
+// radio exchange, scan, a wander rule in the manner of Stage's `wander` controller, and
+// physics. The counter `real_time_factor` is simulated seconds per wall-clock second.
+//
+// BM_DefaultScenario is the README's default experiment run as the harness runs it: the
+// formation stack on 3 robots, 10 ms physics, full FCL verification.
+//
+// Run build/bin/simulator_benchmark; figures in RESULTS.md beside this file.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <random>
+
+#include "formation/maps/load_map.h"
+#include "harness/run/experiment_runner.h"
+#include "harness/scenario/load_scenario.h"
+#include "harness/sim/grid_world.h"
+#include "harness/sim/simulated_team.h"
+
+namespace harness {
+namespace {
+
+const std::string kSource = FORMATION_SOURCE_DIR;
+
+const formation::OccupancyMap& cave() {
+  static const formation::OccupancyMap map = formation::load_map_server_yaml(kSource + "/maps/benchmark/cave.yaml");
+  return map;
+}
+
+// N start poses on a 0.75 m lattice, each with 0.36 m of free space around it (a footprint's
+// half diagonal), picked in a
+// seeded order: robots spread over the whole cave.
+std::vector<formation::Pose2> wander_starts(const GridWorld& world, std::size_t count) {
+  std::vector<formation::Pose2> candidates;
+  const formation::GridGeometry& g = world.geometry();
+  const double x_end = g.origin_world_m.x() + g.width * g.resolution_m;
+  const double y_end = g.origin_world_m.y() + g.height * g.resolution_m;
+  for (double y = g.origin_world_m.y() + 0.5; y < y_end - 0.5; y += 0.75) {
+    for (double x = g.origin_world_m.x() + 0.5; x < x_end - 0.5; x += 0.75) {
+      bool clear = true;
+      for (double dy = -0.36; dy <= 0.36 && clear; dy += g.resolution_m) {
+        for (double dx = -0.36; dx <= 0.36 && clear; dx += g.resolution_m) {
+          clear = !world.occupied_at({x + dx, y + dy});
+        }
+      }
+      if (clear) candidates.push_back({{x, y}, 0.0});
+    }
+  }
+  std::mt19937_64 order(1);
+  std::shuffle(candidates.begin(), candidates.end(), order);
+  if (candidates.size() < count) throw std::runtime_error("the cave has room for fewer robots than asked");
+  candidates.resize(count);
+  std::uniform_real_distribution<double> heading(-M_PI, M_PI);
+  for (formation::Pose2& pose : candidates) pose.heading_rad = heading(order);
+  return candidates;
+}
+
+// Forward at 0.4 m/s; with something within 0.8 m in the front 60 degrees, turn on the
+// spot towards the freer half of the scan.
+formation::VelocityCommand wander(const formation::LaserScan& scan) {
+  double front = scan.max_range_m, left = 0.0, right = 0.0;
+  for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
+    const double angle = scan.beam_angle_rad(k), range = scan.ranges_m[k];
+    if (std::abs(angle) < M_PI / 6) front = std::min(front, range);
+    (angle > 0.0 ? left : right) += range;
+  }
+  if (front < 0.8) return {0.0, left > right ? 0.6 : -0.6};
+  return {0.4, 0.0};
+}
+
+void BM_WanderingTeam(benchmark::State& state) {
+  const GridWorld world(cave());
+  TeamModels models;
+  models.laser.angle_increment_rad = M_PI / 179.0;  // 180 beams over 180 degrees
+  const std::size_t robots = static_cast<std::size_t>(state.range(0));
+  SimulatedTeam team(wander_starts(world, robots), models, 1);
+  const double step_s = 0.1;
+  double now = 0.0;
+  for (auto _ : state) {
+    team.localise_and_exchange(now);
+    for (std::size_t k = 0; k < robots; ++k) team.command(k, wander(team.scan(k, now, world, {}, 0.0)));
+    team.physics_step(step_s);
+    now += step_s;
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(step_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// One 180-beam scan of the walls alone, from each of 50 fixed poses in the cave: the ray
+// caster on a workload that does not depend on where wandering took the robots.
+void BM_CaveScan(benchmark::State& state) {
+  const GridWorld world(cave());
+  LaserModel model;
+  model.angle_increment_rad = M_PI / 179.0;
+  SimulatedLaser laser(model, std::mt19937_64(1));
+  const std::vector<formation::Pose2> poses = wander_starts(world, 50);
+  for (auto _ : state) {
+    for (const formation::Pose2& pose : poses) {
+      benchmark::DoNotOptimize(laser.scan(pose, 0.0, world, {}, kNoOwnBody, {}, 0.0).ranges_m.data());
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * poses.size()));
+}
+
+void BM_DefaultScenario(benchmark::State& state) {
+  const Scenario scenario = load_scenario(kSource + "/maps/demo/narrowing_corridor.scenario.yaml");
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const RunResult result = run_scenario(scenario);
+    sim_s += result.sim_time_s;
+    benchmark::DoNotOptimize(result.min_clearance_m);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+}
+
+constexpr int kRepetitions = 5;
+BENCHMARK(BM_CaveScan)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WanderingTeam)->Arg(3)->Arg(10)->Arg(100)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultScenario)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
+}  // namespace harness
+
+BENCHMARK_MAIN();
