@@ -49,6 +49,8 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(scenario_test PRIVATE harness_scenario)
   formation_test(harness_run_test integration/harness_run_test.cpp integration/verify_recording_test.cpp)
   target_link_libraries(harness_run_test PRIVATE harness_run)
+  formation_test(driver_test unit/driver/driver_test.cpp)
+  target_link_libraries(driver_test PRIVATE formation_driver_core)
   formation_test(closed_loop_test
     integration/closed_loop_test.cpp
     integration/leader_navigation_test.cpp)

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "formation/control/formation_controller.h"
+#include "formation/control/leader_attraction.h"
+#include "formation/driver/driver_options.h"
+
+namespace formation::driver {
+
+/// A planar pose or velocity in Player's position2d convention: x, y [m] (or m/s) and
+/// yaw [rad] (or rad/s), world frame for poses, robot frame for velocities.
+struct PlayerPose2d {
+  double px = 0.0;
+  double py = 0.0;
+  double pa = 0.0;
+};
+
+/// A laser scan in Player's laser convention: beam k at min_angle_rad + k *
+/// resolution_rad in the laser's frame, ranges [m]; the laser mounted at T_robot_laser.
+struct PlayerLaserScan {
+  double min_angle_rad = 0.0;
+  double resolution_rad = 0.0;
+  double max_range_m = 0.0;
+  std::vector<double> ranges_m;
+};
+
+/// What one control cycle of the driver decided.
+struct DriverCycle {
+  /// Whether the driver is driving: it has a goal (leader) or follows a leader with one;
+  /// an idle driver sends nothing and lets CMD_VEL through.
+  bool active = false;
+  /// The velocity for the "output" position2d [m/s, rad/s], robot frame.
+  PlayerPose2d command;
+  SafeStopReason safe_stop = SafeStopReason::kNone;
+  /// The leader's planner status (leader only).
+  AttractionStatus status = AttractionStatus::kNoGoal;
+  bool goal_reached = false;
+  /// The scan as the stack used it: each beam's range where the scan pipeline kept its
+  /// return, max range (no echo) where it did not, in the input scan's geometry.
+  std::optional<PlayerLaserScan> used_scan;
+  /// The leader's global plan, world [m] (empty for followers or without a plan).
+  std::vector<Eigen::Vector2d> waypoints_world_m;
+  bool plan_valid = false;
+};
+
+/// The formation stack as a Player driver sees it, without Player: data in Player's
+/// units and conventions go in, one control cycle comes out. The Player adapter
+/// (plugin/driver/player) only moves messages between Player and this class; tests drive
+/// it directly.
+///
+/// Time: every stamp is on the formation's common clock [s] (Player's message
+/// timestamps; robots on several machines need synchronised clocks).
+class DriverCore {
+ public:
+  explicit DriverCore(const DriverOptions& options);
+
+  const DriverOptions& options() const { return options_; }
+
+  /// The robot's own pose (world) and velocity (robot frame) from the "input" device.
+  void on_own_state(double stamp_s, const PlayerPose2d& pose, const PlayerPose2d& velocity);
+  /// A teammate's state from its position2d device (the teammate's own driver).
+  void on_teammate_state(RobotIndex robot, double stamp_s, const PlayerPose2d& pose, const PlayerPose2d& velocity);
+  /// A scan from the laser mounted at `T_robot_laser` (Player's laser geometry pose).
+  void on_scan(double stamp_s, const PlayerLaserScan& scan, const Pose2& T_robot_laser);
+  /// A goal for the formation (leader: PLAYER_POSITION2D_CMD_POS or PLAYER_PLANNER_CMD_GOAL).
+  void set_goal(const GoalPose& goal);
+  const std::optional<GoalPose>& goal() const { return goal_; }
+
+  /// Runs one control cycle at `now_s`.
+  DriverCycle cycle(double now_s);
+
+ private:
+  DriverOptions options_;
+  FormationController controller_;
+  std::unique_ptr<LeaderAttraction> attraction_;
+  std::optional<GoalPose> goal_;
+  std::optional<RobotState> own_;
+  std::optional<LaserScan> scan_;
+  PlayerLaserScan player_scan_;
+  std::vector<std::optional<RobotState>> team_;
+  ControlOutput output_;
+};
+
+}  // namespace formation::driver
