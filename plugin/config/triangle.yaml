@@ -63,6 +63,10 @@ controller:
   scan_timeout_s: 0.5
   stale_teammate_policy: brake
   max_total_force_N: 40.0
+  braking_limit: true      # forward speed <= what stops short of the nearest return ahead
+  footprint_length_m: 0.51
+  footprint_width_m: 0.50
+  stop_margin_m: 0.15
 
 attraction:            # straight-line G_L, where the way is clear
   gain_N_per_m: 10.0

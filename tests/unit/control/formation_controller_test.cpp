@@ -79,6 +79,57 @@ TEST(FormationController, FollowerTotalIsStructurePlusDampingPlusEnvironment) {
   EXPECT_NEAR((d.total_robot_N - team[1]->T_world_robot.rotate_to_child(sum)).norm(), 0.0, 1e-9);
 }
 
+TEST(BrakingLimit, FreeDistanceAheadCountsOnlyTheStripTheFootprintSweeps) {
+  ControllerOptions options;  // footprint 0.51 m x 0.50 m
+  ScanPoints points;
+  points.points_robot_m = {{1.0, 0.3}, {2.0, 0.0}, {-1.0, 0.0}, {0.9, -0.24}};
+  // (1.0, 0.3) is beside the strip, (-1, 0) behind; (0.9, -0.24) is the nearest in it.
+  EXPECT_NEAR(free_distance_ahead_m(points, options), 0.9 - 0.255, 1e-12);
+  points.points_robot_m = {{0.1, 0.0}};  // inside the footprint already
+  EXPECT_EQ(free_distance_ahead_m(points, options), 0.0);
+  points.points_robot_m.clear();
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, options)));
+}
+
+// A follower far behind its rest place, pulled forward at the link bound, with a teammate's
+// back 0.5 m in front of its footprint: the forward command never exceeds what stops it at
+// its acceleration limit stop_margin_m short of it, sqrt(2 a (d - margin)).
+TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
+  FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  team[1]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
+  team[1]->linear_velocity_mps = 0.6;
+  const Eigen::Vector2d p = team[1]->T_world_robot.translation_m;
+  const double front = p.x() + 0.255 + 0.5;  // the obstacle's face, 0.5 m ahead of the footprint
+  const harness::SegmentWorld world({{{front, p.y() - 0.3}, {front, p.y() + 0.3}}});
+  const LaserScan scan = world.scan(team[1]->T_world_robot, harness::LaserSpec{}, 1.0);
+  const double bound = std::sqrt(2.0 * config.motion_limits.max_linear_accel_mps2 * (0.5 - 0.15));
+  for (const bool limit : {true, false}) {
+    config.controller.braking_limit = limit;
+    FormationController controller(config, 1);
+    ControlOutput out;
+    // Two seconds of cycles: the generator accelerates from rest under the pull.
+    double fastest = 0.0;
+    for (int k = 0; k < 20; ++k) {
+      const double now = 1.0 + 0.1 * k;
+      auto fresh = team;
+      for (auto& state : fresh) state->stamp_s = now;
+      LaserScan fresh_scan = scan;
+      fresh_scan.stamp_s = now;
+      controller.step(input_for(1, fresh, &fresh_scan, now), &out);
+      ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+      fastest = std::max(fastest, out.command.linear_mps);
+    }
+    if (limit) {
+      EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 0.5, 0.02);
+      EXPECT_LE(fastest, bound + 1e-9);
+      EXPECT_GT(fastest, 0.9 * bound);  // and it does drive up to it
+    } else {
+      EXPECT_GT(fastest, bound);  // the structure alone would drive on
+    }
+  }
+}
+
 TEST(FormationController, LeaderTotalIsAttractionPlusStructureOnly) {
   const FormationConfig config = triangle_config();
   auto team = team_at_rest(config, Pose2{}, 1.0);

@@ -280,6 +280,10 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
       "stale_teammate_policy", c->stale_teammate_policy,
       {{"brake", StaleTeammatePolicy::kBrake}, {"drop_links", StaleTeammatePolicy::kDropLinks}});
   c->max_total_force_N = r.real("max_total_force_N", c->max_total_force_N, positive());
+  c->braking_limit = r.boolean("braking_limit", c->braking_limit);
+  c->footprint_length_m = r.real("footprint_length_m", c->footprint_length_m, positive());
+  c->footprint_width_m = r.real("footprint_width_m", c->footprint_width_m, positive());
+  c->stop_margin_m = r.real("stop_margin_m", c->stop_margin_m, non_negative());
   r.finish();
 }
 

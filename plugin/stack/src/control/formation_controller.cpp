@@ -2,11 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "formation/common/saturation.h"
 
 namespace formation {
+
+double free_distance_ahead_m(const ScanPoints& points, const ControllerOptions& options) {
+  const double half_length = 0.5 * options.footprint_length_m, half_width = 0.5 * options.footprint_width_m;
+  double free_m = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : points.points_robot_m) {
+    if (p.x() > 0.0 && std::abs(p.y()) <= half_width) free_m = std::min(free_m, std::max(0.0, p.x() - half_length));
+  }
+  return free_m;
+}
 
 FormationController::FormationController(const FormationConfig& config, RobotIndex self)
     : config_(config),
@@ -158,7 +168,13 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_world_N = total.value;
   diag.total_saturated = total.saturated;
   diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
-  diag.motion = motion_.advance(diag.total_robot_N, dt_s);
+  double max_forward_mps = std::numeric_limits<double>::infinity();
+  if (!is_leader() && options.braking_limit) {
+    diag.free_distance_ahead_m = free_distance_ahead_m(diag.scan.kept, options);
+    const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
+    max_forward_mps = std::sqrt(2.0 * config_.motion_limits.max_linear_accel_mps2 * room_m);
+  }
+  diag.motion = motion_.advance(diag.total_robot_N, dt_s, max_forward_mps);
   out->command = diag.motion.command;
 }
 

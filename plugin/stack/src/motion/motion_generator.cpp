@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace formation {
 namespace {
@@ -58,12 +59,16 @@ VelocityCommand MotionGenerator::steady_state(const Eigen::Vector2d& force_robot
 }
 
 MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double dt_s) {
+  return advance(force_robot_N, dt_s, std::numeric_limits<double>::infinity());
+}
+
+MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps) {
   const VelocityCommand steady = steady_state(force_robot_N);
   const double decay_v = std::exp(-dt_s / linear_time_constant_s());
   const double decay_w = std::exp(-dt_s / angular_time_constant_s());
-  const VelocityCommand target{steady.linear_mps + (state_.linear_mps - steady.linear_mps) * decay_v,
-                               steady.angular_radps +
-                                   (state_.angular_radps - steady.angular_radps) * decay_w};
+  VelocityCommand target{steady.linear_mps + (state_.linear_mps - steady.linear_mps) * decay_v,
+                         steady.angular_radps + (state_.angular_radps - steady.angular_radps) * decay_w};
+  target.linear_mps = std::min(target.linear_mps, max_forward_mps);
   return limit_and_emit(target, dt_s);
 }
 

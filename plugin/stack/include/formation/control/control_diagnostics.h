@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,6 +45,9 @@ struct ControlDiagnostics {
   Eigen::Vector2d total_world_N = Eigen::Vector2d::Zero();  ///< F_i or F_L, saturated
   Eigen::Vector2d total_robot_N = Eigen::Vector2d::Zero();  ///< the same in the robot frame
   bool total_saturated = false;
+  /// Free distance ahead of the footprint that the braking-distance limit used [m]
+  /// (followers; +inf when the strip ahead is clear or the limit is off).
+  double free_distance_ahead_m = std::numeric_limits<double>::infinity();
   MotionStep motion;
 };
 

@@ -24,6 +24,18 @@ struct ControllerOptions {
   StaleTeammatePolicy stale_teammate_policy = StaleTeammatePolicy::kBrake;
   /// Bound on the total force F_i or F_L handed to the motion generator [N], > 0.
   double max_total_force_N = 40.0;
+
+  /// The braking-distance limit, a safety layer beyond the paper: a follower's forward
+  /// speed is held to what it can stop from, at its linear acceleration limit, before the
+  /// nearest return in the strip its footprint sweeps ahead, less `stop_margin_m`. The
+  /// structure's forces alone let a follower pulled by its leader ram a teammate that
+  /// had stopped in a narrow passage.
+  bool braking_limit = true;
+  /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
+  double footprint_length_m = 0.51;
+  double footprint_width_m = 0.50;
+  /// Free distance kept in front of the footprint when stopped [m], >= 0.
+  double stop_margin_m = 0.15;
 };
 
 }  // namespace formation

@@ -52,6 +52,11 @@ struct ControlOutput {
 /// AngleReference::kLeaderHeading a follower's torsional links also need the leader's
 /// heading, so for a follower with torsional links a stale leader counts as a stale
 /// teammate even when the two are not linked.
+/// Distance from the front of the footprint to the nearest of `points` (robot frame) in the
+/// strip the footprint sweeps straight ahead [m]; +inf when none lies there, 0 when one is
+/// inside the footprint already. The braking-distance limit's input.
+double free_distance_ahead_m(const ScanPoints& points, const ControllerOptions& options);
+
 class FormationController {
  public:
   /// `config` must come from the config loader (validated); `self` < robot count.

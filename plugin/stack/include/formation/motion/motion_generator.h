@@ -35,6 +35,9 @@ class MotionGenerator {
   /// Advances the state by `dt_s` [s] (> 0) under `force_robot_N`, the total force in the
   /// robot frame (x forward, y left) [N].
   MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s);
+  /// The same, with the forward speed held to at most `max_forward_mps` (>= 0) as well as
+  /// the limits: the target is capped, and the acceleration limit still applies.
+  MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps);
 
   /// Decelerates the state towards rest at the acceleration limits over `dt_s` [s]: the
   /// safe stop. The command reaches exactly zero once the state enters the dead band.
