@@ -55,6 +55,27 @@ class MapImage:
                 if (x - cx) ** 2 + (y - cy) ** 2 <= radius * radius:
                     self.occupied[row * self.width + column] = value
 
+    def polygon(self, points, occupied=True):
+        """Sets the pixels whose centres lie inside the polygon of (x, y) corners [m]."""
+        xs, ys = [p[0] for p in points], [p[1] for p in points]
+        r0, r1, c0, c1 = self._pixel_range(min(xs), min(ys), max(xs), max(ys))
+        value = 1 if occupied else 0
+        n = len(points)
+        for row in range(r0, r1):
+            for column in range(c0, c1):
+                x, y = self.centre(row, column)
+                inside = False
+                for k in range(n):
+                    (xa, ya), (xb, yb) = points[k], points[(k + 1) % n]
+                    if (ya > y) != (yb > y) and x < xa + (y - ya) * (xb - xa) / (yb - ya):
+                        inside = not inside
+                if inside:
+                    self.occupied[row * self.width + column] = value
+
+    def fill(self, occupied=True):
+        """Sets every pixel."""
+        self.occupied = bytearray([1 if occupied else 0]) * (self.width * self.height)
+
     def border(self, thickness):
         """Walls `thickness` [m] thick along the image's four edges."""
         x1 = self.origin_x + self.width * self.resolution
