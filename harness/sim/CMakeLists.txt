@@ -6,6 +6,7 @@ add_library(harness_sim STATIC
   src/radio.cpp
   src/simulated_laser.cpp
   src/simulated_team.cpp
+  src/fault_injector.cpp
   src/walking_person.cpp
   src/segment_world.cpp
   src/corridor_with_door.cpp

@@ -1,5 +1,6 @@
 #include "harness/run/experiment_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -9,7 +10,9 @@
 #include "formation/control/straight_line_attraction.h"
 #include "formation/planning/planner_reactor.h"
 #include "harness/run/motion_verifier.h"
+#include "harness/sim/fault_injector.h"
 #include "harness/sim/grid_world.h"
+#include "harness/sim/seeded_random.h"
 #include "harness/sim/simulated_team.h"
 
 namespace harness {
@@ -19,6 +22,23 @@ using Clock = std::chrono::steady_clock;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
+
+RunOutcome classify(const RunResult& result) {
+  if (result.verified && !result.collision_free) return RunOutcome::kCollision;
+  if (result.goal_reached) return RunOutcome::kSuccess;
+  if (formation::requires_stop(result.leader_status)) return RunOutcome::kGracefulStop;
+  return RunOutcome::kTimeout;
+}
+
+const char* to_string(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::kSuccess: return "success";
+    case RunOutcome::kGracefulStop: return "graceful_stop";
+    case RunOutcome::kTimeout: return "timeout";
+    case RunOutcome::kCollision: return "collision";
+  }
+  return "unknown";
+}
 
 RunResult run_scenario(const Scenario& scenario, const std::function<void(double)>& progress) {
   const Clock::time_point wall_start = Clock::now();
@@ -45,6 +65,15 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   models.robot_length_m = scenario.robot_length_m;
   models.robot_width_m = scenario.robot_width_m;
   SimulatedTeam team(starts, models, scenario.seed);
+  FaultInjector faults(scenario.faults, n, component_generator(scenario.seed, component_id(Component::kFaults, 0)));
+  const auto index_of = [&](const std::string& name) {
+    return static_cast<formation::RobotIndex>(
+        std::find(spec.robot_names.begin(), spec.robot_names.end(), name) - spec.robot_names.begin());
+  };
+  const std::optional<RadioBlackout>& blackout = scenario.faults.radio_blackout;
+  const std::optional<RobotFailure>& failure = scenario.faults.robot_failure;
+  bool failure_done = false;
+  std::vector<std::optional<formation::LaserScan>> delivered_scans(n);
 
   std::vector<OrientedBox> footprints;
   for (formation::RobotIndex k = 0; k < n; ++k) footprints.push_back(team.footprint(k));
@@ -101,18 +130,35 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       // One control cycle: everybody localises and broadcasts, the radio delivers, each
       // robot scans, then each controller decides on what it has.
       const Clock::time_point cycle_start = Clock::now();
-      const std::vector<formation::RobotState>& estimates = team.localise_and_exchange(now);
+      if (blackout) {
+        team.set_radio_silent(index_of(blackout->robot),
+                              now >= blackout->from_s && now < blackout->from_s + blackout->duration_s);
+      }
+      if (failure && !failure_done && now >= failure->at_s) {
+        failure_done = true;
+        team.fail_motors(index_of(failure->robot));
+      }
+      // A robot that has disappeared stays silent, whatever a blackout says.
+      if (failure_done && failure->kind == RobotFailure::Kind::kDisappears) team.set_radio_silent(index_of(failure->robot), true);
+      const std::vector<formation::RobotState>& estimates = team.localise_and_exchange(
+          now, [&](formation::RobotIndex k, formation::RobotState* estimate) {
+            faults.drift(k, scenario.control_period_s, estimate);
+          });
       people_now.clear();
       for (const WalkingPerson& person : scenario.people) people_now.push_back(person.position_at(now));
       for (formation::RobotIndex k = 0; k < n; ++k) {
-        const formation::LaserScan scan = team.scan(k, now, world, people_now, person_radius);
+        formation::LaserScan scan = team.scan(k, now, world, people_now, person_radius);
+        faults.add_spurious_readings(&scan);
+        // A lost scan leaves the robot with the last one it received.
+        if (!faults.drop_scan()) delivered_scans[k] = std::move(scan);
+        const formation::LaserScan* delivered = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
         formation::ControlInput input;
         input.now_s = now;
         input.own = estimates[k];
-        input.scan = &scan;
+        input.scan = delivered;
         input.team = team.received_by(k);
         if (k == leader) {
-          input.attraction = attraction->compute(estimates[k], &scan, now);
+          input.attraction = attraction->compute(estimates[k], delivered, now);
           result.leader_status = input.attraction.status;
         }
         controllers[k].step(input, &outputs[k]);
@@ -183,6 +229,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   }
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   result.real_time_factor = result.wall_time_s > 0.0 ? result.sim_time_s / result.wall_time_s : 0.0;
+  result.outcome = classify(result);
   if (progress) progress(1.0);
   return result;
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "formation/config/config_error.h"
+#include "harness/run/experiment_runner.h"
 
 namespace harness {
 namespace {
@@ -51,6 +52,7 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
   j["verified"] = r.verified;
   j["collision_free"] = r.verified ? nlohmann::ordered_json(r.collision_free) : nlohmann::ordered_json(nullptr);
   j["goal_reached"] = r.goal_reached;
+  j["outcome"] = to_string(r.outcome);
   j["time_to_goal_s"] = r.goal_reached ? nlohmann::ordered_json(r.time_to_goal_s) : nlohmann::ordered_json(nullptr);
   j["leader_status"] = formation::to_string(r.leader_status);
   j["collision"] = r.collision_description;

@@ -1,5 +1,6 @@
 #include "harness/scenario/load_scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -38,6 +39,43 @@ formation::OccupancyMap read_map(const Context& ctx, const std::string& path, co
   }
   m.finish();
   return map;
+}
+
+void read_faults(const Context& ctx, const YAML::Node& node, const std::vector<std::string>& robots, FaultModel* f) {
+  MapReader r(ctx, node, "faults");
+  f->scan_drop_probability = r.real("scan_drop", f->scan_drop_probability, between(0.0, 1.0));
+  f->spurious_reading_probability = r.real("spurious_readings", f->spurious_reading_probability, between(0.0, 1.0));
+  f->localisation_drift_m_per_sqrt_s =
+      r.real("drift_m_per_sqrt_s", f->localisation_drift_m_per_sqrt_s, non_negative());
+  const auto robot_name = [&](MapReader& m, const std::string& key) {
+    const YAML::Node name = m.child(key);
+    const std::string value = read_string(ctx, name, m.key_path(key));
+    if (std::find(robots.begin(), robots.end(), value) == robots.end()) {
+      ctx.fail(name, m.key_path(key), "'" + value + "' is not a robot of the formation");
+    }
+    return value;
+  };
+  if (r.has("radio_blackout")) {
+    MapReader b(ctx, r.child("radio_blackout"), "faults.radio_blackout");
+    RadioBlackout blackout;
+    blackout.robot = robot_name(b, "robot");
+    blackout.from_s = b.real("from_s", 0.0, non_negative());
+    blackout.duration_s = b.real("duration_s", 1.0, positive());
+    b.finish();
+    f->radio_blackout = blackout;
+  }
+  if (r.has("robot_failure")) {
+    MapReader b(ctx, r.child("robot_failure"), "faults.robot_failure");
+    RobotFailure failure;
+    failure.robot = robot_name(b, "robot");
+    failure.kind = b.choice<RobotFailure::Kind>("kind", RobotFailure::Kind::kMotorFailure,
+                                               {{"motor_failure", RobotFailure::Kind::kMotorFailure},
+                                                {"disappears", RobotFailure::Kind::kDisappears}});
+    failure.at_s = b.real("at_s", 0.0, non_negative());
+    b.finish();
+    f->robot_failure = failure;
+  }
+  r.finish();
 }
 
 }  // namespace
@@ -174,6 +212,7 @@ Scenario load_scenario(const std::string& path) {
       s.people.push_back(person);
     }
   }
+  read_faults(ctx, r.child("faults"), s.formation.formation.robot_names, &s.faults);
   r.finish();
   check_scenario_geometry(s);
   return s;

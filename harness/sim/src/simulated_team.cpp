@@ -16,9 +16,11 @@ SimulatedTeam::SimulatedTeam(const std::vector<formation::Pose2>& T_world_robot_
   estimates_.resize(robots_.size());
 }
 
-const std::vector<formation::RobotState>& SimulatedTeam::localise_and_exchange(double now_s) {
+const std::vector<formation::RobotState>& SimulatedTeam::localise_and_exchange(
+    double now_s, const std::function<void(formation::RobotIndex, formation::RobotState*)>& adjust) {
   for (std::size_t k = 0; k < robots_.size(); ++k) {
     estimates_[k] = localise(robots_[k], now_s, models_.localisation, &localisation_generators_[k]);
+    if (adjust) adjust(k, &estimates_[k]);
     radio_.broadcast(k, estimates_[k], now_s);
   }
   radio_.deliver(now_s);

@@ -127,6 +127,28 @@ TEST_F(ScenarioFiles, RejectsBadValues) {
   expect_rejected(std::string(kGood) + "duration_s: long\n", {"duration_s", "'long'"});
   expect_rejected(std::string(kGood) + "people: [{path: [], speed_mps: 1}]\n", {"people[0].path"});
   expect_rejected("goal: [25, 0]\n", {"start", "missing"});
+  expect_rejected(std::string(kGood) + "faults: {scan_drop: 2}\n", {"faults.scan_drop", "[0, 1]", "2"});
+  expect_rejected(std::string(kGood) + "faults: {radio_blackout: {robot: ghost, from_s: 1, duration_s: 2}}\n",
+                  {"faults.radio_blackout.robot", "'ghost'", "not a robot"});
+  expect_rejected(std::string(kGood) + "faults: {robot_failure: {robot: left, kind: explodes}}\n",
+                  {"faults.robot_failure.kind", "'explodes'"});
+  expect_rejected(std::string(kGood) + "faults: {lightning: 1}\n", {"faults", "lightning"});
+}
+
+TEST_F(ScenarioFiles, ReadsFaults) {
+  const Scenario s = load_scenario(write(std::string(kGood) +
+                                         "faults:\n  scan_drop: 0.1\n  spurious_readings: 0.01\n  drift_m_per_sqrt_s: 0.02\n"
+                                         "  radio_blackout: {robot: left, from_s: 3, duration_s: 2}\n"
+                                         "  robot_failure: {robot: right, kind: disappears, at_s: 9}\n"));
+  EXPECT_EQ(s.faults.scan_drop_probability, 0.1);
+  EXPECT_EQ(s.faults.spurious_reading_probability, 0.01);
+  EXPECT_EQ(s.faults.localisation_drift_m_per_sqrt_s, 0.02);
+  ASSERT_TRUE(s.faults.radio_blackout);
+  EXPECT_EQ(s.faults.radio_blackout->robot, "left");
+  EXPECT_EQ(s.faults.radio_blackout->duration_s, 2.0);
+  ASSERT_TRUE(s.faults.robot_failure);
+  EXPECT_EQ(s.faults.robot_failure->kind, RobotFailure::Kind::kDisappears);
+  EXPECT_EQ(s.faults.robot_failure->at_s, 9.0);
 }
 
 }  // namespace

@@ -19,4 +19,9 @@ namespace harness {
 /// `progress(fraction)` (may be empty) is called about a hundred times per run.
 RunResult run_scenario(const Scenario& scenario, const std::function<void(double)>& progress = {});
 
+/// The outcome a result's verdict and figures give (RunOutcome's rules).
+RunOutcome classify(const RunResult& result);
+/// "success", "graceful_stop", "timeout", "collision".
+const char* to_string(RunOutcome outcome);
+
 }  // namespace harness

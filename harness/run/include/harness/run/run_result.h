@@ -31,6 +31,11 @@ struct RobotFigures {
   double min_clearance_m = 0.0;
 };
 
+/// How a run ended: at the goal, collision-free (success); stopped safely because the
+/// leader's planner said it could not go on, and why (graceful stop: leader_status); out
+/// of time; or in a collision (verified runs only).
+enum class RunOutcome { kSuccess, kGracefulStop, kTimeout, kCollision };
+
 /// The verdict and figures of one run (metrics.json). Wall-clock fields are the only
 /// ones that differ between two runs of the same scenario and seed.
 struct RunResult {
@@ -46,6 +51,7 @@ struct RunResult {
   bool verified = true;
   bool collision_free = true;
   bool goal_reached = false;
+  RunOutcome outcome = RunOutcome::kTimeout;
   double time_to_goal_s = -1.0;  ///< -1 when not reached
   formation::AttractionStatus leader_status = formation::AttractionStatus::kNoGoal;
   /// Closest approach of any footprint to a wall or person [m], and where and when.

@@ -11,6 +11,7 @@
 #include "formation/config/formation_config.h"
 #include "formation/maps/occupancy_map.h"
 #include "harness/sim/diff_drive_robot.h"
+#include "harness/sim/fault_model.h"
 #include "harness/sim/radio.h"
 #include "harness/sim/simulated_laser.h"
 #include "harness/sim/walking_person.h"
@@ -44,6 +45,7 @@ struct Scenario {
   LocalisationModel localisation;
   RadioModel radio;
   std::vector<WalkingPerson> people;
+  FaultModel faults;
   /// Footprint of every robot [m] (a Pioneer 3-AT's).
   double robot_length_m = 0.51;
   double robot_width_m = 0.50;

@@ -31,8 +31,15 @@ class DiffDriveRobot {
  public:
   DiffDriveRobot(const formation::Pose2& T_world_robot, const DriveModel& model);
 
-  /// Holds `command` until the next one.
-  void command(const formation::VelocityCommand& command) { command_ = command; }
+  /// Holds `command` until the next one (ignored once the motors have failed).
+  void command(const formation::VelocityCommand& command) {
+    if (!motors_failed_) command_ = command;
+  }
+  /// From now on the motors ignore commands: the robot brakes to rest at its limits.
+  void fail_motors() {
+    motors_failed_ = true;
+    command_ = {};
+  }
   const formation::VelocityCommand& last_command() const { return command_; }
 
   /// Advances the true state by `dt_s` [s]: the command through the dead band, the lag
@@ -49,6 +56,7 @@ class DiffDriveRobot {
   formation::Pose2 T_world_robot_;
   formation::VelocityCommand velocity_;
   formation::VelocityCommand command_;
+  bool motors_failed_ = false;
 };
 
 /// The robot's own estimate of its state at `stamp_s`, with localisation noise drawn from

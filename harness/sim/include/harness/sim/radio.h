@@ -30,6 +30,10 @@ class Radio {
     return received_[to];
   }
 
+  /// A silent robot's radio neither sends nor receives (a blackout, a lost robot): its
+  /// broadcasts count as lost and messages to it are dropped on arrival.
+  void set_silent(formation::RobotIndex robot, bool silent);
+
   std::size_t sent() const { return sent_; }
   std::size_t lost() const { return lost_; }
 
@@ -46,6 +50,7 @@ class Radio {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::deque<Message> in_flight_;  // in arrival order: the latency is the same for all
   std::vector<std::vector<std::optional<formation::RobotState>>> received_;
+  std::vector<bool> silent_;
   std::size_t sent_ = 0;
   std::size_t lost_ = 0;
 };

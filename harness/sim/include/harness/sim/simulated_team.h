@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <random>
 #include <vector>
@@ -42,9 +43,11 @@ class SimulatedTeam {
     return OrientedBox{T_world_robot, models_.robot_length_m, models_.robot_width_m};
   }
 
-  /// Every robot localises at `now_s` [s] and broadcasts its estimate; then the radio
-  /// delivers what has arrived by `now_s`. Returns the estimates, by robot.
-  const std::vector<formation::RobotState>& localise_and_exchange(double now_s);
+  /// Every robot localises at `now_s` [s] and broadcasts its estimate, after `adjust` (may
+  /// be empty) has changed it (a fault such as drift); then the radio delivers what has
+  /// arrived by `now_s`. Returns the estimates, by robot.
+  const std::vector<formation::RobotState>& localise_and_exchange(
+      double now_s, const std::function<void(formation::RobotIndex, formation::RobotState*)>& adjust = {});
   /// The teammates' states robot k has received so far (see Radio::received_by).
   const std::vector<std::optional<formation::RobotState>>& received_by(formation::RobotIndex k) const {
     return radio_.received_by(k);
@@ -57,6 +60,11 @@ class SimulatedTeam {
 
   /// Robot k holds `command` until the next one.
   void command(formation::RobotIndex k, const formation::VelocityCommand& command) { robots_[k].command(command); }
+
+  /// Robot k's motors fail for good (see DiffDriveRobot::fail_motors).
+  void fail_motors(formation::RobotIndex k) { robots_[k].fail_motors(); }
+  /// Robot k's radio goes silent, or speaks again (see Radio::set_silent).
+  void set_radio_silent(formation::RobotIndex k, bool silent) { radio_.set_silent(k, silent); }
 
   /// Advances every robot by `dt_s` [s].
   void physics_step(double dt_s);
