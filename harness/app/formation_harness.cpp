@@ -4,12 +4,15 @@
 // Exit status: 0 goal reached and collision-free; 1 the run failed its verdict
 // (collision, timeout, stuck, a stop by the planner); 2 bad input.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <thread>
+#include <tuple>
 #include <sstream>
 #include <vector>
 
@@ -19,6 +22,7 @@
 
 #include "harness/run/experiment_runner.h"
 #include "harness/run/run_outputs.h"
+#include "harness/run/sweep.h"
 #include "harness/run/verify_recording.h"
 #include "harness/scenario/load_scenario.h"
 #include "harness/scenario/quick_scenario.h"
@@ -71,6 +75,85 @@ void draw_report(const char* executable, const std::string& run_dir) {
 }
 
 // A progress bar on a terminal; nothing when standard error is not one.
+// Fault levels given on the command line, replacing the scenario's (negative or empty: keep).
+struct FaultFlags {
+  double laser_noise_m = -1.0, scan_drop = -1.0, spurious = -1.0, drift = -1.0, radio_latency_ms = -1.0, radio_loss = -1.0;
+  std::string blackout, motor_failure, disappear;
+};
+
+void add_fault_options(CLI::App* command, FaultFlags* f) {
+  const auto probability = CLI::Range(0.0, 1.0);
+  command->add_option("--laser-noise", f->laser_noise_m, "fault: laser range noise sigma [m]")->check(CLI::NonNegativeNumber);
+  command->add_option("--scan-drop", f->scan_drop, "fault: probability a scan is lost")->check(probability);
+  command->add_option("--spurious", f->spurious, "fault: probability a reading is a spurious short one")->check(probability);
+  command->add_option("--drift", f->drift, "fault: localisation drift [m per sqrt(s)]")->check(CLI::NonNegativeNumber);
+  command->add_option("--radio-latency-ms", f->radio_latency_ms, "fault: radio latency [ms]")->check(CLI::NonNegativeNumber);
+  command->add_option("--radio-loss", f->radio_loss, "fault: probability a radio message is lost")->check(probability);
+  command->add_option("--blackout", f->blackout, "fault: ROBOT,FROM_S,DURATION_S: one robot's radio is silent for a while");
+  command->add_option("--motor-failure", f->motor_failure, "fault: ROBOT,AT_S: a robot stops dead");
+  command->add_option("--disappear", f->disappear, "fault: ROBOT,AT_S: a robot stops dead and its radio goes silent for good");
+}
+
+// "ROBOT,NUMBER[,NUMBER]" with ROBOT a robot of the formation.
+std::pair<std::string, std::vector<double>> robot_and_numbers(const std::string& text, std::size_t numbers,
+                                                              const std::string& option, const harness::Scenario& s) {
+  const std::size_t comma = text.find(',');
+  const std::string robot = text.substr(0, comma);
+  const auto& names = s.formation.formation.robot_names;
+  if (std::find(names.begin(), names.end(), robot) == names.end()) {
+    throw formation::ConfigError("<command line>", option, "'" + robot + "' is not a robot of the formation");
+  }
+  if (comma == std::string::npos) throw formation::ConfigError("<command line>", option, "expected ROBOT,... got '" + text + "'");
+  return {robot, parse_numbers(text.substr(comma + 1), numbers, option)};
+}
+
+void apply_fault_flags(const FaultFlags& f, harness::Scenario* s) {
+  if (f.laser_noise_m >= 0.0) s->laser.range_noise_sigma_m = f.laser_noise_m;
+  if (f.scan_drop >= 0.0) s->faults.scan_drop_probability = f.scan_drop;
+  if (f.spurious >= 0.0) s->faults.spurious_reading_probability = f.spurious;
+  if (f.drift >= 0.0) s->faults.localisation_drift_m_per_sqrt_s = f.drift;
+  if (f.radio_latency_ms >= 0.0) s->radio.latency_s = f.radio_latency_ms / 1000.0;
+  if (f.radio_loss >= 0.0) s->radio.loss_probability = f.radio_loss;
+  if (!f.blackout.empty()) {
+    const auto [robot, v] = robot_and_numbers(f.blackout, 2, "--blackout", *s);
+    if (v[0] < 0.0 || v[1] <= 0.0) throw formation::ConfigError("<command line>", "--blackout", "needs FROM_S >= 0 and DURATION_S > 0");
+    s->faults.radio_blackout = harness::RadioBlackout{robot, v[0], v[1]};
+  }
+  for (const auto& [text, kind, option] :
+       {std::tuple{f.motor_failure, harness::RobotFailure::Kind::kMotorFailure, "--motor-failure"},
+        std::tuple{f.disappear, harness::RobotFailure::Kind::kDisappears, "--disappear"}}) {
+    if (text.empty()) continue;
+    const auto [robot, v] = robot_and_numbers(text, 1, option, *s);
+    if (v[0] < 0.0) throw formation::ConfigError("<command line>", option, "needs AT_S >= 0");
+    s->faults.robot_failure = harness::RobotFailure{kind, robot, v[0]};
+  }
+}
+
+// The fault flags as given, to replay a run.
+std::string fault_flags_text(const FaultFlags& f) {
+  std::ostringstream out;
+  const auto number = [&](const char* flag, double value) {
+    if (value >= 0.0) out << " " << flag << " " << value;
+  };
+  number("--laser-noise", f.laser_noise_m);
+  number("--scan-drop", f.scan_drop);
+  number("--spurious", f.spurious);
+  number("--drift", f.drift);
+  number("--radio-latency-ms", f.radio_latency_ms);
+  number("--radio-loss", f.radio_loss);
+  if (!f.blackout.empty()) out << " --blackout " << f.blackout;
+  if (!f.motor_failure.empty()) out << " --motor-failure " << f.motor_failure;
+  if (!f.disappear.empty()) out << " --disappear " << f.disappear;
+  return out.str();
+}
+
+void draw_sweep_report(const std::string& dir) {
+  const std::string script = std::string(FORMATION_SOURCE_DIR) + "/scripts/make-sweep-report";
+  if (!std::filesystem::exists(script)) return;
+  const std::string command = "/usr/bin/python3 '" + script + "' '" + dir + "' > /dev/null";
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "formation-harness: the sweep's plots were not drawn\n");
+}
+
 void show_progress(double fraction) {
   static int last = -1;
   const int percent = static_cast<int>(100.0 * fraction);
@@ -118,6 +201,25 @@ int main(int argc, char** argv) {
   run->add_flag("--no-report", no_report, "do not draw report.md and report.html (scripts/make-report)");
   bool write_octomap = false;
   run->add_flag("--octomap", write_octomap, "also write the environment as an OctoMap (environment.bt, for octovis)");
+  FaultFlags run_faults;
+  add_fault_options(run, &run_faults);
+
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run many seeds of a scenario in parallel, with faults, and summarise the outcomes");
+  std::string sweep_scenario, sweep_out;
+  std::size_t sweep_seeds = 0;
+  std::uint64_t first_seed = 1;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  bool sweep_force = false;
+  sweep->add_option("scenario", sweep_scenario, "scenario file (YAML)")->required();
+  sweep->add_option("--seeds", sweep_seeds, "number of seeded runs")->required()->check(CLI::Range(1, 1000000));
+  sweep->add_option("--first-seed", first_seed, "seed of the first run; the others follow")->capture_default_str();
+  sweep->add_option("--jobs", jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 256));
+  sweep->add_option("--out", sweep_out, "directory for summary.json, summary.md, runs.csv and plots")->required();
+  sweep->add_flag("--force", sweep_force, "overwrite a summary already in --out");
+  FaultFlags sweep_faults;
+  add_fault_options(sweep, &sweep_faults);
+
   CLI::App* verify = app.add_subcommand(
       "verify", "re-check a recorded run (trajectory.csv) against its scenario's map, independently of the run");
   std::string run_dir;
@@ -146,6 +248,47 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (sweep->parsed()) {
+    namespace fs = std::filesystem;
+    harness::Scenario base;
+    try {
+      base = harness::load_scenario(sweep_scenario);
+      apply_fault_flags(sweep_faults, &base);
+    } catch (const formation::ConfigError& error) {
+      std::cerr << "formation-harness: " << error.what() << "\n";
+      return 2;
+    }
+    const fs::path out(sweep_out);
+    if (!sweep_force && fs::exists(out / "summary.json")) {
+      std::cerr << "formation-harness: " << out.string() << " already holds a summary; pass --force to overwrite\n";
+      return 2;
+    }
+    std::error_code error;
+    fs::create_directories(out, error);
+    if (error) {
+      std::cerr << "formation-harness: cannot create " << out.string() << ": " << error.message() << "\n";
+      return 2;
+    }
+    const bool terminal = ::isatty(STDERR_FILENO) != 0;
+    const harness::SweepResult result = harness::run_sweep(
+        base, first_seed, sweep_seeds, jobs,
+        terminal ? std::function<void(std::size_t, std::size_t)>(
+                       [](std::size_t done, std::size_t count) { show_progress(static_cast<double>(done) / count); })
+                 : nullptr);
+    const std::string replay = "formation-harness run " + base.source + " --seed SEED --out DIR" + fault_flags_text(sweep_faults);
+    try {
+      harness::write_sweep_summary(result, base, jobs, replay, out.string());
+    } catch (const std::exception& e) {
+      std::cerr << "formation-harness: " << e.what() << "\n";
+      return 2;
+    }
+    draw_sweep_report(out.string());
+    std::printf("%s: %zu runs: %zu successes, %zu graceful stops, %zu timeouts, %zu collisions (%.1f %% success) in %.1f s\n",
+                base.name.c_str(), result.runs.size(), result.successes, result.graceful_stops, result.timeouts,
+                result.collisions, 100.0 * result.success_rate(), result.wall_time_s);
+    return result.collisions == 0 ? 0 : 1;
+  }
+
   harness::Scenario scenario;
   try {
     if (!map_path.empty()) {
@@ -163,6 +306,12 @@ int main(int argc, char** argv) {
     } else {
       throw formation::ConfigError("<command line>", "scenario", "give a scenario file, or --map with --start and --goal");
     }
+  } catch (const formation::ConfigError& error) {
+    std::cerr << "formation-harness: " << error.what() << "\n";
+    return 2;
+  }
+  try {
+    apply_fault_flags(run_faults, &scenario);
   } catch (const formation::ConfigError& error) {
     std::cerr << "formation-harness: " << error.what() << "\n";
     return 2;

@@ -60,3 +60,25 @@ expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/fast"
 # verify re-checks the recording: 0 when collision-free, 2 without a recording.
 expect_exit(0 "${HARNESS}" verify "${WORK_DIR}/run")
 expect_exit(2 "${HARNESS}" verify "${WORK_DIR}/nothing-here")
+
+# sweep: a short sweep writes its summary, plots and one row per seed, exits 0 without
+# collisions, and refuses bad fault options and an existing summary.
+expect_exit(0 "${HARNESS}" sweep --help)
+expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 3 --jobs 2 --out "${WORK_DIR}/sweep" --scan-drop 0.1)
+foreach(output summary.json summary.md runs.csv outcomes.png min_clearance.png time_to_goal.png)
+  if(NOT EXISTS "${WORK_DIR}/sweep/${output}")
+    message(FATAL_ERROR "sweep: ${output} was not written")
+  endif()
+endforeach()
+file(READ "${WORK_DIR}/sweep/summary.json" summary)
+string(JSON runs GET "${summary}" runs)
+string(JSON drop GET "${summary}" faults scan_drop)
+if(NOT runs EQUAL 3 OR NOT drop EQUAL 0.1)
+  message(FATAL_ERROR "sweep summary: runs ${runs}, scan_drop ${drop}")
+endif()
+expect_exit(2 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 3 --out "${WORK_DIR}/sweep")
+expect_exit(2 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 3 --out "${WORK_DIR}/sweep2" --blackout ghost,1,2)
+if(NOT last_stderr MATCHES "--blackout: 'ghost' is not a robot")
+  message(FATAL_ERROR "message does not name the option: ${last_stderr}")
+endif()
+expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run3" --motor-failure left)

@@ -1,0 +1,150 @@
+#include "harness/run/sweep.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/run/experiment_runner.h"
+
+namespace harness {
+
+SweepResult run_sweep(const Scenario& scenario, std::uint64_t first_seed, std::size_t count, unsigned jobs,
+                      const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SweepResult result;
+  result.runs.resize(count);
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex progress_mutex;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      Scenario variant = scenario;
+      variant.seed = first_seed + i;
+      const RunResult run = run_scenario(variant);
+      SweepRun& r = result.runs[i];
+      r.seed = variant.seed;
+      r.outcome = run.outcome;
+      r.detail = run.outcome == RunOutcome::kCollision ? run.collision_description : formation::to_string(run.leader_status);
+      r.min_clearance_m = run.min_clearance_m;
+      r.time_to_goal_s = run.goal_reached ? run.time_to_goal_s : -1.0;
+      r.sim_time_s = run.sim_time_s;
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      if (progress) progress(done, count);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned j = 1; j < std::max(1u, jobs); ++j) workers.emplace_back(work);
+  work();
+  for (std::thread& t : workers) t.join();
+  for (const SweepRun& r : result.runs) {
+    switch (r.outcome) {
+      case RunOutcome::kSuccess: ++result.successes; break;
+      case RunOutcome::kGracefulStop: ++result.graceful_stops; break;
+      case RunOutcome::kTimeout: ++result.timeouts; break;
+      case RunOutcome::kCollision: ++result.collisions; break;
+    }
+  }
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+namespace {
+
+nlohmann::ordered_json fault_levels(const Scenario& s) {
+  nlohmann::ordered_json f;
+  f["laser_noise_sigma_m"] = s.laser.range_noise_sigma_m;
+  f["scan_drop"] = s.faults.scan_drop_probability;
+  f["spurious_readings"] = s.faults.spurious_reading_probability;
+  f["localisation_position_sigma_m"] = s.localisation.position_sigma_m;
+  f["drift_m_per_sqrt_s"] = s.faults.localisation_drift_m_per_sqrt_s;
+  f["radio_latency_ms"] = 1000.0 * s.radio.latency_s;
+  f["radio_loss"] = s.radio.loss_probability;
+  if (s.faults.radio_blackout) {
+    const RadioBlackout& b = *s.faults.radio_blackout;
+    f["radio_blackout"] = {{"robot", b.robot}, {"from_s", b.from_s}, {"duration_s", b.duration_s}};
+  } else {
+    f["radio_blackout"] = nullptr;
+  }
+  if (s.faults.robot_failure) {
+    const RobotFailure& r = *s.faults.robot_failure;
+    f["robot_failure"] = {{"robot", r.robot},
+                          {"kind", r.kind == RobotFailure::Kind::kMotorFailure ? "motor_failure" : "disappears"},
+                          {"at_s", r.at_s}};
+  } else {
+    f["robot_failure"] = nullptr;
+  }
+  return f;
+}
+
+void open_or_throw(std::ofstream& out, const std::string& path) {
+  out.open(path);
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+}
+
+}  // namespace
+
+void write_sweep_summary(const SweepResult& result, const Scenario& scenario, unsigned jobs,
+                         const std::string& replay_command, const std::string& dir) {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.source;
+  j["runs"] = result.runs.size();
+  j["successes"] = result.successes;
+  j["graceful_stops"] = result.graceful_stops;
+  j["timeouts"] = result.timeouts;
+  j["collisions"] = result.collisions;
+  j["success_rate"] = result.success_rate();
+  j["first_seed"] = result.runs.empty() ? 0 : result.runs.front().seed;
+  j["faults"] = fault_levels(scenario);
+  nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+  for (const SweepRun& r : result.runs) {
+    if (r.outcome != RunOutcome::kSuccess) failed.push_back({{"seed", r.seed}, {"outcome", to_string(r.outcome)}, {"detail", r.detail}});
+  }
+  j["failed_runs"] = failed;
+  j["replay"] = replay_command;
+  j["jobs"] = jobs;
+  j["wall_time_s"] = result.wall_time_s;
+  std::ofstream json;
+  open_or_throw(json, dir + "/summary.json");
+  json << j.dump(2) << "\n";
+
+  std::ofstream csv;
+  open_or_throw(csv, dir + "/runs.csv");
+  csv << "seed,outcome,min_clearance_m,time_to_goal_s,sim_time_s\n";
+  char line[256];
+  for (const SweepRun& r : result.runs) {
+    std::snprintf(line, sizeof line, "%llu,%s,%.17g,%.17g,%.17g\n", static_cast<unsigned long long>(r.seed),
+                  to_string(r.outcome), r.min_clearance_m, r.time_to_goal_s, r.sim_time_s);
+    csv << line;
+  }
+
+  std::ofstream md;
+  open_or_throw(md, dir + "/summary.md");
+  md << "# Sweep of " << scenario.name << "\n\n";
+  md << result.runs.size() << " seeds from " << j["first_seed"].get<std::uint64_t>() << ", " << jobs << " jobs, "
+     << result.wall_time_s << " s.\n\n";
+  md << "| outcome | runs |\n|---|---|\n";
+  md << "| success | " << result.successes << " |\n| graceful stop | " << result.graceful_stops << " |\n";
+  md << "| timeout | " << result.timeouts << " |\n| collision | " << result.collisions << " |\n\n";
+  std::snprintf(line, sizeof line, "Success rate: %.1f %%.\n\n", 100.0 * result.success_rate());
+  md << line;
+  md << "Fault levels: `" << j["faults"].dump() << "`\n\n";
+  if (!failed.empty()) {
+    md << "| seed | outcome | detail |\n|---|---|---|\n";
+    for (const auto& f : failed) {
+      md << "| " << f["seed"].get<std::uint64_t>() << " | " << f["outcome"].get<std::string>() << " | "
+         << f["detail"].get<std::string>() << " |\n";
+    }
+    md << "\nReplay one, with the same faults: `" << replay_command << "`\n\n";
+  }
+  md << "![outcomes](outcomes.png)\n![minimum clearance](min_clearance.png)\n![time to goal](time_to_goal.png)\n";
+}
+
+}  // namespace harness
