@@ -23,7 +23,7 @@ void traverse_cells(const Eigen::Vector2d& grid_origin_m, double resolution_m, c
   CellIndex cell{static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y()))};
   const int step_x = direction.x() > 0.0 ? 1 : -1, step_y = direction.y() > 0.0 ? 1 : -1;
   const auto first_crossing = [](double position, double d, int c) {
-    if (std::abs(d) < 1e-15) return kInfinity;
+    if (std::abs(d) < 1e-15) return std::numeric_limits<double>::infinity();
     return ((d > 0.0 ? c + 1.0 : static_cast<double>(c)) - position) / d;
   };
   // Distances along the segment, in cells, to the next vertical and horizontal boundary.
