@@ -17,6 +17,19 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(FORMATION_BUILD_TESTS "Build the unit and integration tests" ON)
 option(FORMATION_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(FORMATION_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FORMATION_FUZZ "Build the libFuzzer targets (clang; instruments everything for coverage)" OFF)
+
+if(FORMATION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FORMATION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FORMATION_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 # Installed binaries find the stack library next to them.
@@ -35,7 +48,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree filters)
 add_subdirectory(plugin)
 add_subdirectory(harness)
 
-if(FORMATION_BUILD_TESTS OR FORMATION_BUILD_BENCHMARKS)
+if(FORMATION_BUILD_TESTS OR FORMATION_BUILD_BENCHMARKS OR FORMATION_FUZZ)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -62,13 +62,20 @@ if(FORMATION_BUILD_TESTS)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/harness_cli
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/harness_cli.cmake)
 
-  # cmake --install gives another project a working find_package(FormationStack).
-  add_test(NAME InstallAndConsume
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/install_consumer.cmake)
+  # cmake --install gives another project a working find_package(FormationStack). (Not in
+  # a sanitizer build: the consumer is built without the sanitizers' runtime.)
+  if(NOT FORMATION_SANITIZE)
+    add_test(NAME InstallAndConsume
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/install_consumer.cmake)
+  endif()
 endif()
 
 if(FORMATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+if(FORMATION_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -197,6 +197,9 @@ TEST(LoadFormationConfigRejects, BadRobotLists) {
                   {"formation.robots", "at least two"});
   expect_rejected("formation: {robots: [a, a], leader: a, links: complete}\n",
                   {"formation.robots[1]", "duplicate robot name 'a'"});
+  // A key that is not there at all (yaml-cpp's "zombie" node threw its own exception; found
+  // by fuzzing).
+  expect_rejected("formation: {leader: a, links: complete}\n", {"formation.robots", "at least two"});
 }
 
 TEST(LoadFormationConfigRejects, BadLinks) {

@@ -225,5 +225,18 @@ TEST(EStar, EnclosedGoalIsUnreachable) {
   EXPECT_TRUE(planner.extract_path(start).empty());
 }
 
+// Found by UndefinedBehaviorSanitizer: a NaN goal turned into a cell index by an
+// out-of-range float-to-int conversion.
+TEST(GridGeometry, NonFiniteAndHugePointsFallOutsideEveryGrid) {
+  GridGeometry g;
+  g.width = g.height = 10;
+  g.resolution_m = 0.5;
+  for (const Eigen::Vector2d p : {Eigen::Vector2d(std::nan(""), 1.0), Eigen::Vector2d(1.0, INFINITY),
+                                  Eigen::Vector2d(1e300, 1.0), Eigen::Vector2d(-1e300, -1e300)}) {
+    EXPECT_FALSE(g.contains(g.cell_of(p)));
+  }
+  EXPECT_EQ(g.cell_of({1.2, 3.9}), (CellIndex{2, 7}));
+}
+
 }  // namespace
 }  // namespace formation

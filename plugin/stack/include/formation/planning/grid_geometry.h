@@ -32,10 +32,16 @@ struct GridGeometry {
   CellIndex from_linear(std::size_t i) const {
     return {static_cast<int>(i % static_cast<std::size_t>(width)), static_cast<int>(i / static_cast<std::size_t>(width))};
   }
-  /// The cell containing world point p (may lie outside the grid).
+  /// The cell containing world point p (may lie outside the grid). A point not finite or
+  /// beyond a billion cells maps to a cell far outside every grid, never to an int overflow.
   CellIndex cell_of(const Eigen::Vector2d& p_world_m) const {
-    return {static_cast<int>(std::floor((p_world_m.x() - origin_world_m.x()) / resolution_m)),
-            static_cast<int>(std::floor((p_world_m.y() - origin_world_m.y()) / resolution_m))};
+    const auto index = [](double cells) {
+      constexpr double kFar = 1e9;
+      return std::isfinite(cells) && std::abs(cells) < kFar ? static_cast<int>(std::floor(cells))
+                                                            : -static_cast<int>(kFar);
+    };
+    return {index((p_world_m.x() - origin_world_m.x()) / resolution_m),
+            index((p_world_m.y() - origin_world_m.y()) / resolution_m)};
   }
   /// World position of a cell's centre [m].
   Eigen::Vector2d centre_of(const CellIndex& c) const {

@@ -169,10 +169,13 @@ class MapReader {
 
  private:
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
-  // Read through a const node: yaml-cpp's non-const operator[] may add the key.
+  // Read through a const node: yaml-cpp's non-const operator[] may add the key. A key
+  // that is not there comes back as yaml-cpp's "zombie" node, on which every query but
+  // IsDefined() throws; it is replaced by a plain undefined node (found by fuzzing).
   YAML::Node lookup(const std::string& key) const {
     const YAML::Node& node = node_;
-    return node[key];
+    const YAML::Node found = node[key];
+    return found.IsDefined() ? found : YAML::Node(YAML::NodeType::Undefined);
   }
 
   const Context& ctx_;
