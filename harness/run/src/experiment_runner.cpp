@@ -185,7 +185,10 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
         result.goal_reached = true;
         result.time_to_goal_s = now;
         stop = true;
-      } else if (formation::requires_stop(result.leader_status)) {
+      } else if (formation::requires_stop(result.leader_status) &&
+                 result.leader_status != formation::AttractionStatus::kNoScan) {
+        // The planner's verdicts end the run. A missing scan does not: the leader brakes
+        // and waits, and a lost scan or two must not end a run that would go on.
         stop = true;
       }
       if (stop) break;
