@@ -67,6 +67,11 @@ controller:
   footprint_length_m: 0.51
   footprint_width_m: 0.50
   stop_margin_m: 0.15
+  give_way: true           # a follower slows while an earlier-listed follower is beside it
+  give_way_ahead_m: 0.8
+  give_way_behind_m: 0.6
+  give_way_side_m: 1.5
+  give_way_speed_mps: 0.05
 
 attraction:            # straight-line G_L, where the way is clear
   gain_N_per_m: 10.0

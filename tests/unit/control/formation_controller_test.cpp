@@ -130,6 +130,41 @@ TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
   }
 }
 
+// 'right' (listed after 'left') pulled forward at the link bound: it holds back to the
+// give-way speed while 'left' is beside it, and not in the rest shape (1.8 m apart).
+TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
+  const FormationConfig config = triangle_config();
+  const LaserScan scan = empty_scan(0.0);
+  const auto fastest_of_right = [&](const Eigen::Vector2d& left_offset_from_right) {
+    auto team = team_at_rest(config, Pose2{}, 0.0);
+    team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);  // far behind: pulled
+    team[1]->T_world_robot.translation_m = team[2]->T_world_robot.translation_m + left_offset_from_right;
+    FormationController controller(config, 2);
+    ControlOutput out;
+    double fastest = 0.0;
+    bool giving_way = false;
+    for (int k = 0; k < 30; ++k) {
+      const double now = 0.1 * k;
+      auto fresh = team;
+      for (auto& state : fresh) state->stamp_s = now;
+      LaserScan fresh_scan = scan;
+      fresh_scan.stamp_s = now;
+      controller.step(input_for(2, fresh, &fresh_scan, now), &out);
+      fastest = std::max(fastest, out.command.linear_mps);
+      giving_way = giving_way || out.diagnostics.giving_way;
+    }
+    return std::make_pair(fastest, giving_way);
+  };
+  const auto beside = fastest_of_right({0.3, 1.0});
+  EXPECT_TRUE(beside.second);
+  EXPECT_LE(beside.first, config.controller.give_way_speed_mps + 1e-12);
+  const auto rest_width = fastest_of_right({0.0, 1.8});
+  EXPECT_FALSE(rest_width.second);
+  EXPECT_GT(rest_width.first, 0.2);
+  const auto well_ahead = fastest_of_right({1.5, 0.5});
+  EXPECT_FALSE(well_ahead.second);
+}
+
 TEST(FormationController, LeaderTotalIsAttractionPlusStructureOnly) {
   const FormationConfig config = triangle_config();
   auto team = team_at_rest(config, Pose2{}, 1.0);

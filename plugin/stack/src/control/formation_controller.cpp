@@ -33,6 +33,18 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
   }
 }
 
+bool FormationController::gives_way(const ControlInput& input, const Pose2& T_world_robot) const {
+  const ControllerOptions& options = config_.controller;
+  for (RobotIndex k = 0; k < self_; ++k) {
+    if (k == config_.formation.leader || !is_fresh(input.team[k], input.now_s)) continue;
+    const Eigen::Vector2d q = T_world_robot.inverse_transform_point(input.team[k]->T_world_robot.translation_m);
+    if (q.x() < options.give_way_ahead_m && q.x() > -options.give_way_behind_m && std::abs(q.y()) < options.give_way_side_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool FormationController::is_fresh(const std::optional<RobotState>& state, double now_s) const {
   if (!state || !state->is_finite()) return false;
   // A stamp from the future beyond the timeout means the clocks disagree: as unusable as
@@ -76,6 +88,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_world_N.setZero();
   diag.total_robot_N.setZero();
   diag.total_saturated = false;
+  diag.free_distance_ahead_m = std::numeric_limits<double>::infinity();
+  diag.giving_way = false;
 
   if (!input.own.is_finite() || !std::isfinite(input.now_s)) {
     brake(SafeStopReason::kOwnStateInvalid, out);
@@ -173,6 +187,10 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     diag.free_distance_ahead_m = free_distance_ahead_m(diag.scan.kept, options);
     const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
     max_forward_mps = std::sqrt(2.0 * config_.motion_limits.max_linear_accel_mps2 * room_m);
+  }
+  if (!is_leader() && options.give_way && gives_way(input, T_world_robot)) {
+    diag.giving_way = true;
+    max_forward_mps = std::min(max_forward_mps, options.give_way_speed_mps);
   }
   diag.motion = motion_.advance(diag.total_robot_N, dt_s, max_forward_mps);
   out->command = diag.motion.command;

@@ -48,6 +48,8 @@ struct ControlDiagnostics {
   /// Free distance ahead of the footprint that the braking-distance limit used [m]
   /// (followers; +inf when the strip ahead is clear or the limit is off).
   double free_distance_ahead_m = std::numeric_limits<double>::infinity();
+  /// A follower listed before this one was beside it, so it held back (followers).
+  bool giving_way = false;
   MotionStep motion;
 };
 

@@ -36,6 +36,20 @@ struct ControllerOptions {
   double footprint_width_m = 0.50;
   /// Free distance kept in front of the footprint when stopped [m], >= 0.
   double stop_margin_m = 0.15;
+
+  /// Giving way, a second safety layer beyond the paper: a follower holds its forward speed
+  /// to `give_way_speed_mps` while a follower listed before it in the formation is beside
+  /// it, by the radio's states: less than give_way_ahead_m ahead of its centre, less than
+  /// give_way_behind_m behind it, and less than give_way_side_m to either side. Two
+  /// followers entering a narrowing side by side were pulled together by their links to
+  /// the leader, neither seeing the other with its laser (180 degrees, ahead); with this,
+  /// one falls in behind the other. give_way_side_m stays below the rest shape's spacing
+  /// of followers side by side (1.8 m for the triangle), or the shape would never recover.
+  bool give_way = true;
+  double give_way_ahead_m = 0.8;   ///< > 0
+  double give_way_behind_m = 0.6;  ///< >= 0
+  double give_way_side_m = 1.5;    ///< > 0
+  double give_way_speed_mps = 0.05;  ///< >= 0
 };
 
 }  // namespace formation

@@ -71,6 +71,8 @@ class FormationController {
 
  private:
   bool is_fresh(const std::optional<RobotState>& state, double now_s) const;
+  // Whether a fresh follower listed before this one is beside it (ControllerOptions::give_way).
+  bool gives_way(const ControlInput& input, const Pose2& T_world_robot) const;
   void brake(SafeStopReason reason, ControlOutput* out);
 
   FormationConfig config_;
