@@ -231,7 +231,7 @@ TEST(GridGeometry, NonFiniteAndHugePointsFallOutsideEveryGrid) {
   GridGeometry g;
   g.width = g.height = 10;
   g.resolution_m = 0.5;
-  for (const Eigen::Vector2d p : {Eigen::Vector2d(std::nan(""), 1.0), Eigen::Vector2d(1.0, INFINITY),
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(std::nan(""), 1.0), Eigen::Vector2d(1.0, INFINITY),
                                   Eigen::Vector2d(1e300, 1.0), Eigen::Vector2d(-1e300, -1e300)}) {
     EXPECT_FALSE(g.contains(g.cell_of(p)));
   }
