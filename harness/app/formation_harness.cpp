@@ -154,6 +154,25 @@ void draw_sweep_report(const std::string& dir) {
   if (std::system(command.c_str()) != 0) std::fprintf(stderr, "formation-harness: the sweep's plots were not drawn\n");
 }
 
+// Creates `out` unless it already holds one of `result_files` and `force` is off; says why
+// on standard error when it cannot. `what` names the results in the message.
+bool prepare_output_dir(const std::filesystem::path& out, const std::vector<std::string>& result_files, bool force,
+                        const char* what) {
+  for (const std::string& file : result_files) {
+    if (!force && std::filesystem::exists(out / file)) {
+      std::cerr << "formation-harness: " << out.string() << " already holds " << what << "; pass --force to overwrite\n";
+      return false;
+    }
+  }
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) {
+    std::cerr << "formation-harness: cannot create " << out.string() << ": " << error.message() << "\n";
+    return false;
+  }
+  return true;
+}
+
 void show_progress(double fraction) {
   static int last = -1;
   const int percent = static_cast<int>(100.0 * fraction);
@@ -259,16 +278,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     const fs::path out(sweep_out);
-    if (!sweep_force && fs::exists(out / "summary.json")) {
-      std::cerr << "formation-harness: " << out.string() << " already holds a summary; pass --force to overwrite\n";
-      return 2;
-    }
-    std::error_code error;
-    fs::create_directories(out, error);
-    if (error) {
-      std::cerr << "formation-harness: cannot create " << out.string() << ": " << error.message() << "\n";
-      return 2;
-    }
+    if (!prepare_output_dir(out, {"summary.json"}, sweep_force, "a summary")) return 2;
     const bool terminal = ::isatty(STDERR_FILENO) != 0;
     const harness::SweepResult result = harness::run_sweep(
         base, first_seed, sweep_seeds, jobs,
@@ -328,16 +338,7 @@ int main(int argc, char** argv) {
 
   namespace fs = std::filesystem;
   const fs::path out(out_dir);
-  if (!force && (fs::exists(out / "metrics.json") || fs::exists(out / "trajectory.csv"))) {
-    std::cerr << "formation-harness: " << out.string() << " already holds results; pass --force to overwrite\n";
-    return 2;
-  }
-  std::error_code error;
-  fs::create_directories(out, error);
-  if (error) {
-    std::cerr << "formation-harness: cannot create " << out.string() << ": " << error.message() << "\n";
-    return 2;
-  }
+  if (!prepare_output_dir(out, {"metrics.json", "trajectory.csv"}, force, "results")) return 2;
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const harness::RunResult result = harness::run_scenario(scenario, terminal ? show_progress : nullptr);
