@@ -50,6 +50,8 @@ if(FORMATION_BUILD_TESTS)
   formation_test(harness_run_test integration/harness_run_test.cpp integration/verify_recording_test.cpp
                  integration/faults_and_sweep_test.cpp)
   target_link_libraries(harness_run_test PRIVATE harness_run)
+  formation_test(observe_test unit/observe/observations_test.cpp)
+  target_link_libraries(observe_test PRIVATE harness_observe)
   formation_test(driver_test unit/driver/driver_test.cpp)
   target_link_libraries(driver_test PRIVATE formation_driver_core)
   formation_test(closed_loop_test

@@ -1,8 +1,10 @@
 // formation-harness: runs a formation scenario in simulation, verifies it with FCL, and
-// writes trajectory.csv and metrics.json.
+// writes trajectory.csv and metrics.json (and observations.json when the scenario names the
+// paper's observations); sweeps seeds; reproduces the paper's experiments.
 //
-// Exit status: 0 goal reached and collision-free; 1 the run failed its verdict
-// (collision, timeout, stuck, a stop by the planner); 2 bad input.
+// Exit status: 0 goal reached and collision-free (reproduce: every observation holds); 1
+// the run failed its verdict (collision, timeout, stuck, a stop by the planner; reproduce:
+// an observation not reproduced); 2 bad input.
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +22,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "harness/observe/observations_output.h"
+#include "harness/observe/observe_run.h"
 #include "harness/run/experiment_runner.h"
 #include "harness/run/run_outputs.h"
 #include "harness/run/sweep.h"
@@ -173,6 +177,31 @@ bool prepare_output_dir(const std::filesystem::path& out, const std::vector<std:
   return true;
 }
 
+// Writes a run's files into `out`: trajectory.csv, metrics.json, observations.json when
+// the scenario names observations (returned), environment.bt on request. Throws
+// std::runtime_error when a file cannot be written.
+std::vector<harness::Observation> write_run_outputs(const harness::Scenario& scenario, const harness::RunResult& result,
+                                                    const std::filesystem::path& out, bool write_octomap) {
+  harness::write_trajectory_csv(result, scenario.formation.formation.robot_names, (out / "trajectory.csv").string());
+  harness::write_metrics_json(result, (out / "metrics.json").string());
+  if (write_octomap) harness::write_environment_octree(scenario.world_map, 2.0, (out / "environment.bt").string());
+  std::vector<harness::Observation> observations = harness::observe_run(scenario, result);
+  if (scenario.observations) harness::write_observations_json(observations, (out / "observations.json").string());
+  return observations;
+}
+
+void print_run_line(const harness::Scenario& scenario, const harness::RunResult& result) {
+  std::printf("%s: %s, %s, %.1f s simulated in %.2f s (%.0f x real time)\n", scenario.name.c_str(),
+              result.goal_reached ? "goal reached" : formation::to_string(result.leader_status),
+              !result.verified ? "not verified" : result.collision_free ? "collision-free" : result.collision_description.c_str(),
+              result.sim_time_s, result.wall_time_s, result.real_time_factor);
+  if (std::isfinite(result.min_clearance_m)) {
+    std::printf("min clearance %.3f m (%s at t = %.1f s), formation error rms %.3f m, final %.3f m\n",
+                result.min_clearance_m, result.min_clearance_robot.c_str(), result.min_clearance_time_s,
+                result.formation_error_rms_m, result.formation_error_final_m);
+  }
+}
+
 void show_progress(double fraction) {
   static int last = -1;
   const int percent = static_cast<int>(100.0 * fraction);
@@ -239,6 +268,16 @@ int main(int argc, char** argv) {
   FaultFlags sweep_faults;
   add_fault_options(sweep, &sweep_faults);
 
+  CLI::App* reproduce = app.add_subcommand(
+      "reproduce", "run the paper's experiments, check their observations and write summary.md and summary.json");
+  std::vector<std::string> reproduce_scenarios;
+  std::string reproduce_out;
+  bool reproduce_force = false, reproduce_no_report = false;
+  reproduce->add_option("scenarios", reproduce_scenarios, "scenario files with an observations block")->required();
+  reproduce->add_option("--out", reproduce_out, "directory for one folder per experiment and the summary")->required();
+  reproduce->add_flag("--force", reproduce_force, "overwrite results already in --out");
+  reproduce->add_flag("--no-report", reproduce_no_report, "do not draw each run's report.md and report.html");
+
   CLI::App* verify = app.add_subcommand(
       "verify", "re-check a recorded run (trajectory.csv) against its scenario's map, independently of the run");
   std::string run_dir;
@@ -265,6 +304,53 @@ int main(int argc, char** argv) {
       std::cerr << "formation-harness: " << error.what() << "\n";
       return 2;
     }
+  }
+
+  if (reproduce->parsed()) {
+    namespace fs = std::filesystem;
+    std::vector<harness::Scenario> scenarios;
+    try {
+      for (const std::string& path : reproduce_scenarios) {
+        scenarios.push_back(harness::load_scenario(path));
+        if (!scenarios.back().observations) {
+          throw formation::ConfigError(path, "observations", "missing: reproduce checks a scenario's observations");
+        }
+      }
+    } catch (const formation::ConfigError& error) {
+      std::cerr << "formation-harness: " << error.what() << "\n";
+      return 2;
+    }
+    const fs::path out(reproduce_out);
+    if (!prepare_output_dir(out, {"summary.json"}, reproduce_force, "a summary")) return 2;
+    std::vector<harness::RunResult> results;
+    results.reserve(scenarios.size());
+    std::vector<harness::ExperimentReport> reports;
+    try {
+      for (std::size_t k = 0; k < scenarios.size(); ++k) {
+        const harness::Scenario& scenario = scenarios[k];
+        std::printf("[%zu/%zu] %s (%s)\n", k + 1, scenarios.size(), scenario.name.c_str(), scenario.source.c_str());
+        std::fflush(stdout);
+        const fs::path run_dir = out / scenario.name;
+        if (!prepare_output_dir(run_dir, {"metrics.json"}, reproduce_force, "results")) return 2;
+        results.push_back(harness::run_scenario(scenario, ::isatty(STDERR_FILENO) != 0 ? show_progress : nullptr));
+        harness::ExperimentReport report{scenario.source, scenario.name, &results.back(),
+                                         write_run_outputs(scenario, results.back(), run_dir, false)};
+        if (!reproduce_no_report) draw_report(argv[0], run_dir.string());
+        print_run_line(scenario, results.back());
+        std::fputs(harness::observations_text(report.observations).c_str(), stdout);
+        std::fflush(stdout);
+        reports.push_back(std::move(report));
+      }
+      harness::write_reproduction_summary(reports, out.string());
+    } catch (const std::exception& e) {
+      std::cerr << "formation-harness: " << e.what() << "\n";
+      return 2;
+    }
+    std::size_t holding = 0;
+    for (const harness::ExperimentReport& r : reports) holding += harness::all_hold(r.observations) ? 1 : 0;
+    std::printf("%zu of %zu experiments show every observation; summary: %s\n", holding, reports.size(),
+                (out / "summary.md").string().c_str());
+    return holding == reports.size() ? 0 : 1;
   }
 
   if (sweep->parsed()) {
@@ -342,25 +428,16 @@ int main(int argc, char** argv) {
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const harness::RunResult result = harness::run_scenario(scenario, terminal ? show_progress : nullptr);
+  std::vector<harness::Observation> observations;
   try {
-    harness::write_trajectory_csv(result, scenario.formation.formation.robot_names, (out / "trajectory.csv").string());
-    harness::write_metrics_json(result, (out / "metrics.json").string());
-    if (write_octomap) harness::write_environment_octree(scenario.world_map, 2.0, (out / "environment.bt").string());
+    observations = write_run_outputs(scenario, result, out, write_octomap);
   } catch (const std::exception& e) {
     std::cerr << "formation-harness: " << e.what() << "\n";
     return 2;
   }
   if (!no_report) draw_report(argv[0], out.string());
-  std::printf("%s: %s, %s, %.1f s simulated in %.2f s (%.0f x real time)\n", scenario.name.c_str(),
-              result.goal_reached ? "goal reached" : formation::to_string(result.leader_status),
-              !result.verified ? "not verified" : result.collision_free ? "collision-free" : result.collision_description.c_str(),
-              result.sim_time_s,
-              result.wall_time_s, result.real_time_factor);
-  if (std::isfinite(result.min_clearance_m)) {
-    std::printf("min clearance %.3f m (%s at t = %.1f s), formation error rms %.3f m, final %.3f m\n",
-                result.min_clearance_m, result.min_clearance_robot.c_str(), result.min_clearance_time_s,
-                result.formation_error_rms_m, result.formation_error_final_m);
-  }
+  print_run_line(scenario, result);
+  std::fputs(harness::observations_text(observations).c_str(), stdout);
   // Unverified runs (--no-verify) are judged on the goal alone.
   return result.goal_reached && (result.collision_free || !result.verified) ? 0 : 1;
 }

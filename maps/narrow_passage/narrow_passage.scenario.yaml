@@ -17,3 +17,9 @@ robot: {length_m: 0.51, width_m: 0.50, actuator_time_constant_s: 0.15}
 localisation: {position_sigma_m: 0.01, heading_sigma_deg: 0.5}
 radio: {latency_ms: 20, loss: 0.0}
 verify: true
+# The paper's observations (README, "Reproducing the paper"): the zone is the 1.0 m wide
+# part, x 8-10 m (scripts/mapgen/narrow_passage.py).
+observations:
+  single_file_zone: {name: narrow zone, polygon: [[8.0, -0.5], [10.0, -0.5], [10.0, 0.5], [8.0, 0.5]]}
+  min_still_cycles_at_start: 20
+  max_velocity_tracking_fraction: 0.10

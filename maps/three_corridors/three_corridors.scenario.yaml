@@ -15,3 +15,10 @@ robot: {length_m: 0.51, width_m: 0.50, actuator_time_constant_s: 0.15}
 localisation: {position_sigma_m: 0.01, heading_sigma_deg: 0.5}
 radio: {latency_ms: 20, loss: 0.0}
 verify: true
+# The paper's observations (README, "Reproducing the paper"): deformed in corridor 2's
+# narrowing (x 9-12 m, y 11.3-18.7 m with its funnels, scripts/mapgen/three_corridors.py),
+# its shape back after it, smooth turning.
+observations:
+  narrow_zones:
+    - {name: narrowing of corridor 2, polygon: [[9.0, 11.3], [12.0, 11.3], [12.0, 18.7], [9.0, 18.7]]}
+  max_turn_reversals_per_min: 12

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "harness/run/run_outputs.h"
 #include "harness/scenario/load_scenario.h"
 
 namespace harness {
@@ -29,8 +30,8 @@ class Recordings : public ::testing::Test {
   // Rows of "time,robot,x,y,theta" expanded to the full column set.
   const std::string& write(const std::vector<std::string>& rows) {
     std::ofstream out(path_);
-    out << "time_s,robot,x_m,y_m,theta_rad,cmd_v_mps,cmd_w_radps,v_mps,w_radps,clearance_m\n";
-    for (const std::string& row : rows) out << row << ",0,0,0,0,0\n";
+    out << kTrajectoryCsvHeader << "\n";
+    for (const std::string& row : rows) out << row << ",0,0,0,0,0,0,0\n";
     return path_;
   }
 

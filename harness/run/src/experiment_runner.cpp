@@ -174,12 +174,22 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       for (formation::RobotIndex k = 0; k < n; ++k) {
         const DiffDriveRobot& robot = team.robot(k);
         const double clearance = verifier ? verifier->last_clearance_m(k) : kInfinity;
-        result.trajectory.push_back({now, k, robot.pose(), outputs[k].command, robot.velocity(), clearance});
+        const formation::ControlDiagnostics& diag = outputs[k].diagnostics;
+        result.trajectory.push_back({now, k, robot.pose(), outputs[k].command, robot.velocity(), clearance,
+                                     diag.total_world_N.norm(), diag.motion.in_deadband});
         error_sq +=
             (robot.pose().translation_m - T_world_leader.transform_point(config.shape_offsets_leader_m[k])).squaredNorm();
       }
       result.formation_error_final_m = std::sqrt(error_sq / static_cast<double>(n));
       formation_error_sum_sq += error_sq / static_cast<double>(n);
+      result.cycles.push_back({now, result.formation_error_final_m});
+      if (planner) {
+        const formation::PlannerStatus& plan = planner->status();
+        const bool first_plan = result.plans.empty() && plan.plan_valid;
+        if (first_plan || (!result.plans.empty() && plan.replans != result.plans.back().replans)) {
+          result.plans.push_back({now, plan.replans, plan.global_path});
+        }
+      }
 
       if (result.leader_status == formation::AttractionStatus::kGoalReached) {
         result.goal_reached = true;
@@ -223,7 +233,8 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
     for (formation::RobotIndex k = 0; k < n; ++k) {
       const DiffDriveRobot& robot = team.robot(k);
       const double clearance = verifier ? verifier->last_clearance_m(k) : kInfinity;
-      result.trajectory.push_back({result.sim_time_s, k, robot.pose(), robot.last_command(), robot.velocity(), clearance});
+      result.trajectory.push_back({result.sim_time_s, k, robot.pose(), robot.last_command(), robot.velocity(), clearance,
+                                   outputs[k].diagnostics.total_world_N.norm(), outputs[k].diagnostics.motion.in_deadband});
     }
   }
   if (planner) result.replans = planner->status().replans;

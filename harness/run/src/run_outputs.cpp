@@ -29,13 +29,13 @@ nlohmann::ordered_json finite_or_null(double value) {
 void write_trajectory_csv(const RunResult& result, const std::vector<std::string>& robot_names,
                           const std::string& path) {
   std::ofstream out = open_for_writing(path);
-  out << "time_s,robot,x_m,y_m,theta_rad,cmd_v_mps,cmd_w_radps,v_mps,w_radps,clearance_m\n";
+  out << kTrajectoryCsvHeader << "\n";
   char line[512];
   for (const TrajectorySample& s : result.trajectory) {
-    std::snprintf(line, sizeof line, "%.3f,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.time_s,
+    std::snprintf(line, sizeof line, "%.3f,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", s.time_s,
                   robot_names[s.robot].c_str(), s.pose.translation_m.x(), s.pose.translation_m.y(), s.pose.heading_rad,
                   s.commanded.linear_mps, s.commanded.angular_radps, s.actual.linear_mps, s.actual.angular_radps,
-                  s.clearance_m);
+                  s.clearance_m, s.force_N, s.in_deadband ? 1 : 0);
     out << line;
   }
   if (!out) throw std::runtime_error(path + ": writing failed");

@@ -8,12 +8,11 @@
 #include <sstream>
 
 #include "formation/config/config_error.h"
+#include "harness/run/run_outputs.h"
 #include "harness/verify/collision_world.h"
 
 namespace harness {
 namespace {
-
-constexpr const char* kHeader = "time_s,robot,x_m,y_m,theta_rad,cmd_v_mps,cmd_w_radps,v_mps,w_radps,clearance_m";
 
 struct Record {
   double time_s;
@@ -27,8 +26,8 @@ RecordingVerdict verify_recording(const Scenario& scenario, const std::string& t
   std::ifstream in(trajectory_csv);
   if (!in) throw ConfigError(trajectory_csv, "<file>", "cannot be read");
   std::string line;
-  if (!std::getline(in, line) || line != kHeader) {
-    throw ConfigError(trajectory_csv + ":1", "<header>", "expected '" + std::string(kHeader) + "'");
+  if (!std::getline(in, line) || line != kTrajectoryCsvHeader) {
+    throw ConfigError(trajectory_csv + ":1", "<header>", "expected '" + std::string(kTrajectoryCsvHeader) + "'");
   }
   const auto& names = scenario.formation.formation.robot_names;
   std::map<std::string, std::size_t> index_of;
@@ -43,7 +42,10 @@ RecordingVerdict verify_recording(const Scenario& scenario, const std::string& t
     std::vector<std::string> fields;
     std::stringstream row(line);
     for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-    if (fields.size() != 10) throw ConfigError(where, "<row>", "expected 10 columns, got " + std::to_string(fields.size()));
+    if (fields.size() != kTrajectoryCsvColumns) {
+      throw ConfigError(where, "<row>",
+                        "expected " + std::to_string(kTrajectoryCsvColumns) + " columns, got " + std::to_string(fields.size()));
+    }
     const auto number = [&](std::size_t column, const char* name) {
       char* end = nullptr;
       const double value = std::strtod(fields[column].c_str(), &end);

@@ -8,6 +8,7 @@
 #include "formation/config/detail/yaml_reader.h"
 #include "formation/config/load_formation_config.h"
 #include "formation/maps/load_map.h"
+#include "read_observations.h"
 
 namespace harness {
 namespace {
@@ -213,6 +214,7 @@ Scenario load_scenario(const std::string& path) {
     }
   }
   read_faults(ctx, r.child("faults"), s.formation.formation.robot_names, &s.faults);
+  if (r.has("observations")) s.observations = read_observations(ctx, r.child("observations"), s.world_map);
   r.finish();
   check_scenario_geometry(s);
   return s;

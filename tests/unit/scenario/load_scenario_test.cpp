@@ -153,3 +153,48 @@ TEST_F(ScenarioFiles, ReadsFaults) {
 
 }  // namespace
 }  // namespace harness
+
+namespace harness {
+namespace {
+
+TEST_F(ScenarioFiles, ReadsObservations) {
+  const Scenario s = load_scenario(write(std::string(kGood) + R"(observations:
+  control_budget_ms: 250
+  narrow_zones:
+    - {name: door, polygon: [[9, -1], [11, -1], [11, 1], [9, 1]]}
+  max_turn_reversals_per_min: 8
+  single_file_zone: {name: gap, polygon: [[9, -1], [11, -1], [10, 1]]}
+  min_still_cycles_at_start: 20
+  max_velocity_tracking_fraction: 0.1
+)"));
+  ASSERT_TRUE(s.observations);
+  EXPECT_DOUBLE_EQ(s.observations->control_budget_s, 0.25);
+  EXPECT_DOUBLE_EQ(s.observations->shape_tolerance_fraction, 0.10);
+  ASSERT_EQ(s.observations->narrow_zones.size(), 1u);
+  EXPECT_EQ(s.observations->narrow_zones[0].name, "door");
+  EXPECT_TRUE(s.observations->narrow_zones[0].contains({10.0, 0.0}));
+  EXPECT_EQ(*s.observations->max_turn_reversals_per_min, 8.0);
+  EXPECT_EQ(s.observations->single_file_zone->polygon_world_m.size(), 3u);
+  EXPECT_EQ(*s.observations->min_still_cycles_at_start, 20u);
+  EXPECT_FALSE(s.observations->blocked_street);
+  EXPECT_FALSE(load_scenario(write(kGood)).observations);
+}
+
+TEST_F(ScenarioFiles, RejectsBadObservations) {
+  const std::string g = kGood;
+  expect_rejected(g + "observations: {narrow_zones: [{name: a, polygon: [[0, 0], [1, 0]]}]}\n",
+                  {"observations.narrow_zones[0].polygon", "at least three"});
+  expect_rejected(g + "observations: {blocked_street: {polygon: [[0, 0], [1, 0], [1, 1]]}}\n",
+                  {"observations.blocked_street.name", "missing"});
+  expect_rejected(g + "observations: {single_file_zone: {name: z, polygon: [[0, 0], [1, 0], [2, 0]]}}\n",
+                  {"observations.single_file_zone.polygon", "encloses no area"});
+  expect_rejected(g + "observations: {single_file_zone: {name: z, polygon: [[0, 0], [500, 0], [1, 1]]}}\n",
+                  {"observations.single_file_zone.polygon[1]", "outside the map"});
+  expect_rejected(g + "observations: {max_turn_reversals_per_min: -1}\n", {"observations.max_turn_reversals_per_min", "-1"});
+  expect_rejected(g + "observations: {min_still_cycles_at_start: 0}\n", {"observations.min_still_cycles_at_start"});
+  expect_rejected(g + "observations: {control_budget_ms: 0}\n", {"observations.control_budget_ms"});
+  expect_rejected(g + "observations: {narrow_zone: []}\n", {"observations.narrow_zone", "unknown key"});
+}
+
+}  // namespace
+}  // namespace harness

@@ -6,12 +6,17 @@
 
 namespace harness {
 
+/// trajectory.csv's header line and its number of columns.
+constexpr const char* kTrajectoryCsvHeader =
+    "time_s,robot,x_m,y_m,theta_rad,cmd_v_mps,cmd_w_radps,v_mps,w_radps,clearance_m,force_N,in_deadband";
+constexpr std::size_t kTrajectoryCsvColumns = 12;
+
 /// Writes trajectory.csv: one row per robot and control cycle (and, for a run stopped by a
-/// contact, a last row per robot at the physics step where it stopped), columns time_s, robot, x_m,
-/// y_m, theta_rad, cmd_v_mps, cmd_w_radps, v_mps, w_radps, clearance_m (the clearance at
-/// the last physics step; inf before the first), fixed formatting, so two runs of the
-/// same scenario and seed give identical files. Throws std::runtime_error when the file
-/// cannot be written.
+/// contact, a last row per robot at the physics step where it stopped), the columns of
+/// kTrajectoryCsvHeader (TrajectorySample's fields; the clearance is the one at the last
+/// physics step, inf before the first; in_deadband is 0 or 1), fixed formatting, so two
+/// runs of the same scenario and seed give identical files. Throws std::runtime_error when
+/// the file cannot be written.
 void write_trajectory_csv(const RunResult& result, const std::vector<std::string>& robot_names,
                           const std::string& path);
 

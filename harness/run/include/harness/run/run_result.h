@@ -20,6 +20,26 @@ struct TrajectorySample {
   formation::VelocityCommand commanded;   ///< what its controller sent
   formation::VelocityCommand actual;      ///< its true velocity
   double clearance_m = 0.0;               ///< footprint to the nearest wall
+  /// Magnitude of the total force its controller applied, saturated [N].
+  double force_N = 0.0;
+  /// Its command was held at zero by the dead band this cycle.
+  bool in_deadband = false;
+};
+
+/// The whole team at one control cycle.
+struct CycleSample {
+  double time_s = 0.0;
+  /// RMS over the robots of each one's distance to its place in the rest shape around
+  /// the leader's true pose [m] (0 for the leader itself).
+  double formation_error_m = 0.0;
+};
+
+/// The leader's global plan as its planner held it after a (re)plan: the first plan, and
+/// one record each time the replan count grew.
+struct PlanRecord {
+  double time_s = 0.0;
+  std::size_t replans = 0;                        ///< the count after this plan
+  std::vector<Eigen::Vector2d> global_path_world_m;  ///< E*'s path, world [m]
 };
 
 /// Figures of one robot over a run.
@@ -74,6 +94,8 @@ struct RunResult {
   double real_time_factor = 0.0;
   double max_control_cycle_compute_s = 0.0;
   std::vector<TrajectorySample> trajectory;
+  std::vector<CycleSample> cycles;
+  std::vector<PlanRecord> plans;
 };
 
 }  // namespace harness

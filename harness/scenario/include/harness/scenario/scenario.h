@@ -11,6 +11,7 @@
 #include "formation/config/formation_config.h"
 #include "formation/maps/occupancy_map.h"
 #include "harness/sim/diff_drive_robot.h"
+#include "harness/scenario/observation_spec.h"
 #include "harness/sim/fault_model.h"
 #include "harness/sim/radio.h"
 #include "harness/sim/simulated_laser.h"
@@ -51,6 +52,8 @@ struct Scenario {
   double robot_width_m = 0.50;
   /// Check clearances and continuous collisions at every physics step.
   bool verify = true;
+  /// The paper's observations to check on the run, when the scenario names some.
+  std::optional<ObservationSpec> observations;
 };
 
 }  // namespace harness
