@@ -1,9 +1,12 @@
 """A map image in the map_server convention, drawn in world metres.
 
 Pixels are free (254) or occupied (0); row 0 is the image's top, the map's largest y. The
-image is written as binary PGM beside a map_server YAML file that places it in the world.
+image is written as binary PGM (or, for large maps, as an 8-bit greyscale PNG, which
+compresses them a hundredfold) beside a map_server YAML file that places it in the world.
 """
 import os
+import struct
+import zlib
 
 
 class MapImage:
@@ -86,17 +89,29 @@ class MapImage:
         self.rectangle(x0, y0, x0 + t, y1)
         self.rectangle(x1 - t, y0, x1, y1)
 
-    def write(self, folder, name, description):
-        """Writes folder/name.pgm and folder/name.yaml, the YAML headed by `description`."""
+    def _png(self, pixels):
+        def chunk(kind, data):
+            return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+        rows = b"".join(b"\x00" + pixels[r * self.width:(r + 1) * self.width] for r in range(self.height))
+        return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", self.width, self.height, 8, 0, 0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b""))
+
+    def write(self, folder, name, description, image_format="pgm"):
+        """Writes folder/name.pgm (or .png) and folder/name.yaml, the YAML headed by
+        `description`."""
         os.makedirs(folder, exist_ok=True)
-        with open(os.path.join(folder, name + ".pgm"), "wb") as out:
-            out.write(b"P5\n%d %d\n255\n" % (self.width, self.height))
-            out.write(bytes(0 if v else 254 for v in self.occupied))
+        pixels = bytes(0 if v else 254 for v in self.occupied)
+        with open(os.path.join(folder, name + "." + image_format), "wb") as out:
+            if image_format == "png":
+                out.write(self._png(pixels))
+            else:
+                out.write(b"P5\n%d %d\n255\n" % (self.width, self.height))
+                out.write(pixels)
         with open(os.path.join(folder, name + ".yaml"), "w") as out:
             for line in description.strip().splitlines():
                 out.write(("# " + line).rstrip() + "\n")
-            out.write("image: %s.pgm\n" % name)
+            out.write("image: %s.%s\n" % (name, image_format))
             out.write("resolution: %g\n" % self.resolution)
             out.write("origin: [%g, %g, 0.0]\n" % (self.origin_x, self.origin_y))
             out.write("negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
-        print("wrote", os.path.join(folder, name + ".pgm"))
+        print("wrote", os.path.join(folder, name + "." + image_format))

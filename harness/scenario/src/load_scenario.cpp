@@ -124,9 +124,31 @@ void check_scenario_geometry(const Scenario& s) {
   }
 }
 
+// A variant names its base scenario with `base:`; the base's top-level keys fill in the
+// ones the variant leaves out. Paths resolve from the variant's folder, so the base must
+// lie beside it; a base has no base of its own.
+YAML::Node with_base(const Context& ctx, const std::string& path, YAML::Node root) {
+  const YAML::Node base_node = root["base"];
+  if (!base_node.IsDefined()) return root;
+  const std::string base_name = read_string(ctx, base_node, "base");
+  const std::filesystem::path base_path = resolve(path, base_name);
+  if (base_path.parent_path().lexically_normal() != std::filesystem::path(resolve(path, "x")).parent_path().lexically_normal()) {
+    ctx.fail(base_node, "base", "'" + base_name + "' must lie in the variant's folder (paths resolve from there)");
+  }
+  const YAML::Node base = load_yaml_map(base_path.string());
+  if (base["base"].IsDefined()) ctx.fail(base_node, "base", "'" + base_name + "' has a base of its own; one level only");
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const auto& entry : base) merged[entry.first.as<std::string>()] = entry.second;
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (key != "base") merged[key] = entry.second;
+  }
+  return merged;
+}
+
 Scenario load_scenario(const std::string& path) {
-  const YAML::Node root = load_yaml_map(path);
   const Context ctx(path);
+  const YAML::Node root = with_base(ctx, path, load_yaml_map(path));
   MapReader r(ctx, root, "");
   Scenario s;
   s.source = std::filesystem::absolute(path).lexically_normal().string();

@@ -198,3 +198,32 @@ TEST_F(ScenarioFiles, RejectsBadObservations) {
 
 }  // namespace
 }  // namespace harness
+
+namespace harness {
+namespace {
+
+TEST_F(ScenarioFiles, AVariantTakesItsBaseKeysAndReplacesSome) {
+  write(std::string(kGood) + "name: base-run\nseed: 7\nduration_s: 50\n");
+  const std::string variant = (dir_ / "v.yaml").string();
+  std::ofstream(variant) << "base: s.yaml\nname: variant\nduration_s: 20\n";
+  const Scenario v = load_scenario(variant);
+  EXPECT_EQ(v.name, "variant");
+  EXPECT_DOUBLE_EQ(v.duration_s, 20.0);
+  EXPECT_EQ(v.seed, 7u);                                  // from the base
+  EXPECT_EQ(v.goal_world_m, Eigen::Vector2d(25.0, 0.0));  // from the base
+  const Scenario bundled = load_scenario(std::string(FORMATION_SOURCE_DIR) + "/maps/campus/campus_5.scenario.yaml");
+  EXPECT_EQ(bundled.formation.formation.robot_count(), 5u);
+  EXPECT_TRUE(bundled.observations && bundled.observations->blocked_street);
+}
+
+TEST_F(ScenarioFiles, RejectsBasesElsewhereOrNested) {
+  write(kGood);
+  const std::string nested = (dir_ / "n.yaml").string();
+  std::ofstream(nested) << "base: s.yaml\n";
+  expect_rejected("base: n.yaml\n", {"base", "one level only"});
+  expect_rejected("base: ../elsewhere.yaml\n", {"base", "variant's folder"});
+  expect_rejected("base: none.yaml\n", {"none.yaml"});
+}
+
+}  // namespace
+}  // namespace harness
