@@ -138,9 +138,9 @@ YAML::Node with_base(const Context& ctx, const std::string& path, YAML::Node roo
   const YAML::Node base = load_yaml_map(base_path.string());
   if (base["base"].IsDefined()) ctx.fail(base_node, "base", "'" + base_name + "' has a base of its own; one level only");
   YAML::Node merged(YAML::NodeType::Map);
-  for (const auto& entry : base) merged[entry.first.as<std::string>()] = entry.second;
+  for (const auto& entry : base) merged[key_name(ctx, entry.first, "")] = entry.second;
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_name(ctx, entry.first, "");
     if (key != "base") merged[key] = entry.second;
   }
   return merged;

@@ -234,3 +234,16 @@ TEST(LoadFormationConfigRejects, BadShapes) {
 
 }  // namespace
 }  // namespace formation
+
+namespace formation {
+namespace {
+
+// YAML allows lists and maps as keys ("? [a]: x"); yaml-cpp then throws its own
+// conversion error when a key is read as a name, which escaped as a crash (found by fuzzing).
+TEST(LoadFormationConfig, RejectsKeysThatAreNotNames) {
+  expect_rejected(with("gains:\n  ? [a, b]\n  : 1\n"), {"gains", "plain key names", "a list"});
+  expect_rejected(with("? {a: 1}\n: 2\n"), {"<top level>", "plain key names"});
+}
+
+}  // namespace
+}  // namespace formation

@@ -88,6 +88,13 @@ inline std::string read_string(const Context& ctx, const YAML::Node& node, const
   return node.Scalar();
 }
 
+/// The name of a map key: a plain scalar. YAML allows lists and maps as keys ("? [a, b]:"),
+/// which no input of ours has; they are refused here, naming the map at `map_path`.
+inline std::string key_name(const Context& ctx, const YAML::Node& key, const std::string& map_path) {
+  if (!key.IsScalar()) ctx.fail(key, map_path.empty() ? "<top level>" : map_path, "expected plain key names, got " + describe(key) + " as a key");
+  return key.Scalar();
+}
+
 // Reads the keys of one YAML map and, at finish(), rejects any key it was not asked for,
 // so a misspelt option is an error instead of a silently ignored line.
 class MapReader {
@@ -162,7 +169,7 @@ class MapReader {
   void finish() const {
     if (!present()) return;
     for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = key_name(ctx_, entry.first, path_);
       if (used_.count(key) == 0) ctx_.fail(entry.first, key_path(key), "unknown key");
     }
   }
