@@ -52,6 +52,8 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(harness_run_test PRIVATE harness_run)
   formation_test(observe_test unit/observe/observations_test.cpp)
   target_link_libraries(observe_test PRIVATE harness_observe)
+  formation_test(paper_experiments_test integration/paper_experiments_test.cpp)
+  target_link_libraries(paper_experiments_test PRIVATE harness_observe)
   formation_test(driver_test unit/driver/driver_test.cpp)
   target_link_libraries(driver_test PRIVATE formation_driver_core)
   formation_test(closed_loop_test

@@ -82,3 +82,35 @@ if(NOT last_stderr MATCHES "--blackout: 'ghost' is not a robot")
   message(FATAL_ERROR "message does not name the option: ${last_stderr}")
 endif()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run3" --motor-failure left)
+
+# reproduce: a scenario without observations is bad input; a run whose observations do not
+# all hold exits 1 and still writes its folder and the summary; one whose do, 0.
+expect_exit(2 "${HARNESS}" reproduce "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/paper")
+if(NOT last_stderr MATCHES "observations: missing")
+  message(FATAL_ERROR "message does not name the observations block: ${last_stderr}")
+endif()
+file(WRITE "${WORK_DIR}/observed.yaml"
+  "map: {yaml: ${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml}\n"
+  "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
+  "start: {x_m: 0, y_m: 0}\ngoal: [3, 0]\nduration_s: 30\n"
+  "observations: {control_budget_ms: 300}\n")
+file(WRITE "${WORK_DIR}/unmet.yaml"
+  "map: {yaml: ${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml}\n"
+  "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
+  "name: unmet\nstart: {x_m: 0, y_m: 0}\ngoal: [3, 0]\nduration_s: 1\n"
+  "observations: {control_budget_ms: 300}\n")
+expect_exit(0 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" --out "${WORK_DIR}/paper" --no-report)
+expect_exit(1 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" "${WORK_DIR}/unmet.yaml" --out "${WORK_DIR}/paper2"
+            --no-report)
+foreach(output summary.md summary.json observed/observations.json unmet/metrics.json unmet/trajectory.csv)
+  if(NOT EXISTS "${WORK_DIR}/paper2/${output}")
+    message(FATAL_ERROR "reproduce did not write ${output}")
+  endif()
+endforeach()
+file(READ "${WORK_DIR}/paper2/summary.json" summary)
+string(JSON all_hold GET "${summary}" all_hold)
+string(JSON second GET "${summary}" experiments 1 experiment)
+if(all_hold OR NOT second STREQUAL "unmet")
+  message(FATAL_ERROR "summary.json: all_hold ${all_hold}, second experiment '${second}'")
+endif()
+expect_exit(2 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" --out "${WORK_DIR}/paper" --no-report)

@@ -1,0 +1,91 @@
+// Shortened versions of the paper's three experiments (maps/*/*_short.scenario.yaml), each
+// just past its characteristic place, checked against the same observations as the full
+// runs of scripts/reproduce-paper. One run per experiment, shared by its tests.
+//
+// An observation the stack does not reproduce is a DISABLED_ test here, named for it, so it
+// is listed in every test run, fails when run (--gtest_also_run_disabled_tests) and is to
+// be enabled once the stack shows it; README, "Reproducing the paper", gives the figures.
+#include <map>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "harness/observe/observe_run.h"
+#include "harness/run/experiment_runner.h"
+#include "harness/scenario/load_scenario.h"
+
+namespace harness {
+namespace {
+
+struct ObservedRun {
+  Scenario scenario;
+  RunResult result;
+  std::vector<Observation> observations;
+};
+
+// Runs each shortened experiment once.
+const ObservedRun& observed(const std::string& experiment) {
+  static std::map<std::string, std::unique_ptr<ObservedRun>> runs;
+  std::unique_ptr<ObservedRun>& run = runs[experiment];
+  if (!run) {
+    run = std::make_unique<ObservedRun>();
+    run->scenario = load_scenario(std::string(FORMATION_SOURCE_DIR) + "/maps/" + experiment + "/" + experiment +
+                                  "_short.scenario.yaml");
+    run->result = run_scenario(run->scenario);
+    run->observations = observe_run(run->scenario, run->result);
+  }
+  return *run;
+}
+
+::testing::AssertionResult holds(const std::string& experiment, const std::string& id) {
+  for (const Observation& o : observed(experiment).observations) {
+    if (o.id != id) continue;
+    std::string figures;
+    for (const Figure& f : o.figures) figures += " " + f.name + "=" + std::to_string(f.value) + f.unit;
+    if (o.holds) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << experiment << ": not shown: " << o.claim << ";" << figures;
+  }
+  return ::testing::AssertionFailure() << experiment << ": no observation " << id;
+}
+
+// Three corridors: deformed inside corridor 2's narrowing, its shape back after it.
+TEST(ThreeCorridors, IsCollisionFreeAndReachesTheGoal) {
+  EXPECT_TRUE(holds("three_corridors", "collision_free"));
+  EXPECT_TRUE(holds("three_corridors", "goal_reached"));
+  EXPECT_TRUE(holds("three_corridors", "control_cycle_within_budget"));
+}
+TEST(ThreeCorridors, DeformsInsideTheNarrowing) {
+  EXPECT_TRUE(holds("three_corridors", "deformed_in:narrowing of corridor 2"));
+}
+TEST(ThreeCorridors, TakesItsShapeBackAfterTheNarrowing) { EXPECT_TRUE(holds("three_corridors", "recovers_shape")); }
+TEST(ThreeCorridors, DISABLED_TurnsSmoothly) { EXPECT_TRUE(holds("three_corridors", "smooth_motion")); }
+
+// Campus: the blocked street makes the leader replan; no collision on the way.
+TEST(Campus, ReplansAroundTheBlockedStreet) { EXPECT_TRUE(holds("campus", "replans_around:blocked main street")); }
+TEST(Campus, IsCollisionFreeWithPeopleAbout) {
+  EXPECT_TRUE(holds("campus", "collision_free"));
+  EXPECT_TRUE(holds("campus", "control_cycle_within_budget"));
+}
+
+// Narrow passage, as with the real robots.
+TEST(NarrowPassage, IsCollisionFreeWithinTheBudget) {
+  EXPECT_TRUE(holds("narrow_passage", "collision_free"));
+  EXPECT_TRUE(holds("narrow_passage", "control_cycle_within_budget"));
+}
+TEST(NarrowPassage, CommandedAndActualVelocitiesStayClose) {
+  EXPECT_TRUE(holds("narrow_passage", "velocity_tracking"));
+}
+TEST(NarrowPassage, AngularPerturbationsConcentrateInTheZone) {
+  EXPECT_TRUE(holds("narrow_passage", "perturbations_in:narrow zone"));
+}
+TEST(NarrowPassage, DISABLED_ReachesTheGoal) { EXPECT_TRUE(holds("narrow_passage", "goal_reached")); }
+TEST(NarrowPassage, DISABLED_FollowersStayStillAtTheStart) { EXPECT_TRUE(holds("narrow_passage", "still_at_start")); }
+TEST(NarrowPassage, DISABLED_RobotsPassOneAtATime) { EXPECT_TRUE(holds("narrow_passage", "one_at_a_time:narrow zone")); }
+TEST(NarrowPassage, DISABLED_SecondFollowerSlowsAndTheLeaderToo) {
+  EXPECT_TRUE(holds("narrow_passage", "second_follower_slows"));
+  EXPECT_TRUE(holds("narrow_passage", "slow_down_reaches_leader"));
+}
+TEST(NarrowPassage, DISABLED_TakesItsShapeBack) { EXPECT_TRUE(holds("narrow_passage", "recovers_shape")); }
+
+}  // namespace
+}  // namespace harness
