@@ -66,6 +66,16 @@ if(FORMATION_BUILD_TESTS)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/harness_cli
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/harness_cli.cmake)
 
+  # Every Stage world and Player cfg in maps/ has its scenario's geometry (same image,
+  # scale, start and goal): scripts/make-stage-pair --check regenerates them and compares.
+  set(stage_pair_scenarios
+    demo/narrowing_corridor three_corridors/three_corridors three_corridors/three_corridors_5
+    campus/campus campus/campus_5 narrow_passage/narrow_passage narrow_passage/narrow_passage_5)
+  list(TRANSFORM stage_pair_scenarios PREPEND ${PROJECT_SOURCE_DIR}/maps/)
+  list(TRANSFORM stage_pair_scenarios APPEND .scenario.yaml)
+  add_test(NAME StagePairsMatchScenarios
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/make-stage-pair --check ${stage_pair_scenarios})
+
   # cmake --install gives another project a working find_package(FormationStack). (Not in
   # a sanitizer build: the consumer is built without the sanitizers' runtime.)
   if(NOT FORMATION_SANITIZE)
