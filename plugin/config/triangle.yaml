@@ -36,7 +36,9 @@ scan:
 environment:
   repulsion_gain_Nm2: 4.0
   corridor_angle_threshold_deg: 15.0
-  influence_zone_margin_m: 0.3
+  influence_zone_margin_m: 0.0
+  endpoint_repulsion: true  # beyond a segment's ends, pushed off its line (k / d^2 from the end)
+  endpoint_max_angle_deg: 70.0  # ... for lines within this of the robot's heading
   max_segment_force_N: 40.0
   max_environment_force_N: 40.0
 
@@ -91,6 +93,7 @@ planner:               # the leader's planner-reactor: E*, D* Lite, ND
   max_force_N: 20.0
   turn_gain: 1.0
   slow_down_distance_m: 1.5
+  slow_down_min_fraction: 0.3
   goal_tolerance_m: 0.3
   stuck_time_s: 15.0
   stuck_distance_m: 0.25

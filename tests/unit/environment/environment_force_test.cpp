@@ -38,12 +38,51 @@ TEST(InfluenceZone, ContainsTheRobotOnlyWhenItsProjectionFallsOnTheSegment) {
   EXPECT_FALSE(in_influence_zone(segment({1.0, 0.3}, {1.0, 0.8}), 0.25));
 }
 
-TEST(EnvironmentForce, SegmentsOutsideTheZoneAreDiscarded) {
+TEST(EnvironmentForce, SegmentsOutsideTheZoneAreDiscardedWithoutEndpointRepulsion) {
+  EnvironmentForceOptions options = unbounded();
+  options.endpoint_repulsion = false;
   EnvironmentForce force;
-  compute_environment_force({segment({1.0, 0.2}, {1.0, 0.8})}, std::nullopt, unbounded(), &force);
+  compute_environment_force({segment({1.0, 0.2}, {1.0, 0.8})}, std::nullopt, options, &force);
   EXPECT_EQ(force.influential.size(), 0u);
   EXPECT_EQ(force.outside_influence_zone, 1u);
   EXPECT_EQ(force.total_robot_N, Eigen::Vector2d::Zero());
+}
+
+TEST(EnvironmentForce, BeyondItsEndAWallAlongTheHeadingPushesOffItsLineWithTheEndDistance) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  // A wall 0.5 m to the left whose seen part begins 0.3 m ahead of the robot's centre (a
+  // forward laser sees no more of it): pushed right, k / d^2 with d from the nearer end.
+  compute_environment_force({segment({0.3, 0.5}, {2.0, 0.5})}, std::nullopt, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_EQ(force.outside_influence_zone, 1u);
+  EXPECT_TRUE(force.influential[0].from_endpoint);
+  const double d2 = 0.3 * 0.3 + 0.5 * 0.5;
+  EXPECT_NEAR(force.influential[0].distance_m, std::sqrt(d2), 1e-12);
+  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -options.repulsion_gain_Nm2 / d2)).norm(), 0.0, 1e-9);
+  // At the zone's edge the force is the paper's: continuous.
+  compute_environment_force({segment({1e-9, 0.5}, {2.0, 0.5})}, std::nullopt, options, &force);
+  EXPECT_NEAR(force.total_robot_N.y(), -options.repulsion_gain_Nm2 / 0.25, 1e-6);
+  compute_environment_force({segment({-1e-9, 0.5}, {2.0, 0.5})}, std::nullopt, options, &force);
+  EXPECT_NEAR(force.total_robot_N.y(), -options.repulsion_gain_Nm2 / 0.25, 1e-6);
+}
+
+TEST(EnvironmentForce, AWallAcrossTheWayBeyondItsEndDoesNotPushBack) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  // A wall 1 m ahead, across the heading, with a door: its jamb 0.5 m to the left. The
+  // line is 90 degrees from the heading, past endpoint_max_angle_rad: nothing.
+  compute_environment_force({segment({1.0, 0.5}, {1.0, 3.0})}, std::nullopt, options, &force);
+  EXPECT_EQ(force.influential.size(), 0u);
+  EXPECT_EQ(force.total_robot_N, Eigen::Vector2d::Zero());
+  // At 60 degrees from the heading (within 70), it pushes off its line.
+  const Eigen::Vector2d along(std::cos(deg_to_rad(60.0)), std::sin(deg_to_rad(60.0)));
+  const Eigen::Vector2d start(0.5, 0.5);
+  compute_environment_force({segment(start, start + 2.0 * along)}, std::nullopt, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  const Eigen::Vector2d normal_to_robot(-along.y(), along.x());  // the line's normal on the robot's side
+  EXPECT_NEAR(force.total_robot_N.normalized().dot(normal_to_robot), 1.0, 1e-9);
+  EXPECT_NEAR(force.total_robot_N.norm(), options.repulsion_gain_Nm2 / start.squaredNorm(), 1e-9);
 }
 
 TEST(EnvironmentForce, RepulsionIsKOverDSquaredAwayFromTheLine) {

@@ -235,6 +235,8 @@ void read_environment(const Context& ctx, const YAML::Node& node, EnvironmentFor
       "corridor_angle_threshold_deg", env->corridor_angle_threshold_rad, between(0.0, 90.0));
   env->influence_zone_margin_m =
       r.real("influence_zone_margin_m", env->influence_zone_margin_m, non_negative());
+  env->endpoint_repulsion = r.boolean("endpoint_repulsion", env->endpoint_repulsion);
+  env->endpoint_max_angle_rad = r.angle_deg("endpoint_max_angle_deg", env->endpoint_max_angle_rad, between(0.0, 90.0));
   env->max_segment_force_N = r.real("max_segment_force_N", env->max_segment_force_N, positive());
   env->max_environment_force_N =
       r.real("max_environment_force_N", env->max_environment_force_N, positive());
@@ -314,6 +316,7 @@ void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOpti
   p->max_force_N = r.real("max_force_N", p->max_force_N, positive());
   p->turn_gain = r.real("turn_gain", p->turn_gain, between(0.0, 1.0));
   p->slow_down_distance_m = r.real("slow_down_distance_m", p->slow_down_distance_m, positive());
+  p->slow_down_min_fraction = r.real("slow_down_min_fraction", p->slow_down_min_fraction, between(0.0, 1.0));
   p->goal_tolerance_m = r.real("goal_tolerance_m", p->goal_tolerance_m, positive());
   p->stuck_time_s = r.real("stuck_time_s", p->stuck_time_s, positive());
   p->stuck_distance_m = r.real("stuck_distance_m", p->stuck_distance_m, positive());

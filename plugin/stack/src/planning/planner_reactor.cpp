@@ -194,7 +194,8 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
 
   const double theta = status_.nd.direction_rad;
   const double lateral = std::abs(theta) <= M_PI / 2.0 ? std::sin(theta) : (theta > 0.0 ? 1.0 : -1.0);
-  const double approach = std::min(1.0, (p - *goal_world_m_).norm() / options_.slow_down_distance_m);
+  const double approach = std::clamp((p - *goal_world_m_).norm() / options_.slow_down_distance_m,
+                                     options_.slow_down_min_fraction, 1.0);
   const Eigen::Vector2d force_robot(options_.max_force_N * status_.nd.speed_fraction * approach,
                                     options_.max_force_N * options_.turn_gain * lateral);
   const SaturatedVector bounded = saturate_norm(force_robot, options_.max_force_N);

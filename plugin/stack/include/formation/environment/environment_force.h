@@ -18,13 +18,25 @@ struct EnvironmentForceOptions {
   /// Corridor exception: a segment whose line makes an angle below this with the leader's
   /// heading gives no tangential force [rad], in [0, pi/2].
   double corridor_angle_threshold_rad = 0.26;  // 15 degrees
-  /// Widens each influence zone by this much beyond both segment ends [m], >= 0.
-  /// Open point decided here: the paper's zone (margin 0) is the strip swept orthogonally
-  /// to the segment, which leaves blind spots at convex corners and door jambs, where the
-  /// robot lies in no segment's zone and nothing holds it off the corner (the controller demo
-  /// drove robots into the corners of a narrowing with margin 0). 0.3 m, a Pioneer's half
-  /// width plus 5 cm, covers a corner for as long as the body can touch it.
-  double influence_zone_margin_m = 0.3;
+  /// Widens each influence zone by this much beyond both segment ends [m], >= 0 (0: the
+  /// paper's strip, swept orthogonally to the segment).
+  double influence_zone_margin_m = 0.0;
+  /// Open point decided here: the paper's zone leaves blind spots at convex corners and door
+  /// jambs, where the robot lies in no segment's zone and nothing holds it off the corner.
+  /// With this on, a robot beyond a segment's zone is still pushed off the segment's line
+  /// (the paper's normal un, so two jambs of a door push sideways, never back), with
+  /// k / d^2, d its distance to the segment's nearer end; no tangential part. The force is
+  /// continuous at the zone's edge, where that distance is the orthogonal one. (Before: a
+  /// 0.3 m margin with the orthogonal distance, whose force jumps on at the margin; the
+  /// follower on the inside of a right-angle turn touched the corner in 67 of 100 seeds of
+  /// the three corridors; with this, none in 30.)
+  bool endpoint_repulsion = true;
+  /// ... for segments whose line lies within this angle of the robot's heading [rad], in
+  /// [0, pi/2]: a wall beside the robot whose seen part begins ahead of its centre (the
+  /// laser looks forward), or the corner it turns round. A line across its way, a wall
+  /// with a door in it, would push it back from the door. (45 degrees: 6 collisions in
+  /// 30 seeds of the three corridors; 70: none, and a column passes a door.)
+  double endpoint_max_angle_rad = 1.22173;  // 70 degrees
   /// Bound on the force of one segment, repulsive plus tangential [N], > 0.
   double max_segment_force_N = 40.0;
   /// Bound on E_i, the sum over segments [N], > 0.
@@ -48,6 +60,8 @@ struct SegmentForce {
   Eigen::Vector2d tangential_robot_N = Eigen::Vector2d::Zero();
   bool corridor_exception = false;
   bool saturated = false;
+  /// The robot lay beyond the segment's zone and was pushed off its nearer end.
+  bool from_endpoint = false;
 };
 
 /// E_i (eq. 9) and how it was made.
@@ -80,7 +94,11 @@ bool in_influence_zone(const LineSegment& segment_robot, double margin_m);
 /// when that projection is zero, or under the corridor exception. Each segment's force is
 /// saturated at max_segment_force_N and the sum at max_environment_force_N. A robot centre
 /// on a segment's line (d = 0, a collision) is pushed along the normal at the side of the
-/// sensor, with the bounded maximum. `out` is overwritten; its storage is reused.
+/// sensor, with the bounded maximum. With endpoint_repulsion, a segment whose zone does
+/// not contain the robot still pushes it off its line (k / d^2, d to the nearer end, no
+/// tangential part) when the line lies within endpoint_max_angle_rad of the robot's
+/// heading; it is listed in `influential` with from_endpoint set and counted in
+/// outside_influence_zone. `out` is overwritten; its storage is reused.
 void compute_environment_force(const std::vector<LineSegment>& segments_robot,
                                const std::optional<LeaderView>& leader,
                                const EnvironmentForceOptions& options, EnvironmentForce* out);

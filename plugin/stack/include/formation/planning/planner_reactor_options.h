@@ -34,6 +34,10 @@ struct PlannerReactorOptions {
   double max_force_N = 20.0;
   double turn_gain = 1.0;
   double slow_down_distance_m = 1.5;
+  /// The forward part shrinks no further than this fraction of it, in [0, 1]: with no
+  /// floor the followers' springs, stretched a little, held the slowing leader 0.4 m short
+  /// of the goal until the stuck rule stopped the team (every seed of the three corridors).
+  double slow_down_min_fraction = 0.3;
   /// The goal counts as reached within this distance [m].
   double goal_tolerance_m = 0.3;
   /// Stuck: the leader has not moved stuck_distance_m in stuck_time_s (as Player's nd).
