@@ -179,3 +179,40 @@ TEST(PlannerReactor, ControllerBrakesTheLeaderWhenThePlannerStops) {
 
 }  // namespace
 }  // namespace formation
+
+namespace formation {
+namespace {
+
+// A one-beam scan from (0, 0) heading +x that returns at `range_m`.
+LaserScan beam_ahead(double range_m) {
+  LaserScan scan;
+  scan.angle_increment_rad = 0.01;
+  scan.ranges_m = {range_m};
+  return scan;
+}
+
+// A wall of the prior map at x = 1.0-1.1 m on 0.05 m cells; returns short of it by `gap_m`.
+std::size_t obstacles_after_returns(double gap_m, double tolerance_m) {
+  OccupancyGrid prior(GridGeometry{{-1.0, -1.0}, 0.05, 60, 40});
+  for (int y = 0; y < 40; ++y) {
+    prior.set_occupied({40, y}, true);
+    prior.set_occupied({41, y}, true);
+  }
+  GlobalObstacleMap map(prior, 0.0, tolerance_m);
+  std::vector<CellIndex> flipped;
+  for (int k = 0; k < 3; ++k) map.integrate(beam_ahead(1.0 - gap_m), Pose2{}, &flipped);
+  return flipped.size();
+}
+
+TEST(GlobalObstacleMap, ReturnsNearAPriorWallAreThatWall) {
+  // A return in the cell before the wall is the wall, whatever the tolerance.
+  EXPECT_EQ(obstacles_after_returns(0.025, 0.0), 0u);
+  // Three cells short (0.125 m): a new obstacle with 0.1 m of tolerance, ...
+  EXPECT_EQ(obstacles_after_returns(0.125, 0.1), 1u);
+  // ... and two cells short (0.075 m) the wall seen a little off.
+  EXPECT_EQ(obstacles_after_returns(0.075, 0.1), 0u);
+  EXPECT_EQ(obstacles_after_returns(0.075, 0.0), 1u);
+}
+
+}  // namespace
+}  // namespace formation

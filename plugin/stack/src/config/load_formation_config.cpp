@@ -305,6 +305,7 @@ void read_attraction(const Context& ctx, const YAML::Node& node, StraightLineAtt
 void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOptions* p) {
   MapReader r(ctx, node, "planner");
   p->global_inflation_radius_m = r.real("global_inflation_radius_m", p->global_inflation_radius_m, non_negative());
+  p->prior_wall_tolerance_m = r.real("prior_wall_tolerance_m", p->prior_wall_tolerance_m, non_negative());
   p->estar.exact_seed_radius_cells = r.real("exact_seed_radius_cells", p->estar.exact_seed_radius_cells, non_negative());
   p->local_window_cells = r.integer("local_window_cells", p->local_window_cells, 16);
   p->local_resolution_m = r.real("local_resolution_m", p->local_resolution_m, positive());

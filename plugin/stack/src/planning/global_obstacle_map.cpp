@@ -15,8 +15,12 @@ constexpr int kObstacleScore = 2;
 
 }  // namespace
 
-GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m)
-    : prior_(prior), inflated_(prior.geometry(), inflation_radius_m), score_(prior.geometry().cell_count(), 0) {
+GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m,
+                                     double prior_wall_tolerance_m)
+    : prior_(prior),
+      inflated_(prior.geometry(), inflation_radius_m),
+      score_(prior.geometry().cell_count(), 0),
+      tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))) {
   std::vector<CellIndex> ignored;
   const GridGeometry& g = prior.geometry();
   for (int y = 0; y < g.height; ++y) {
@@ -41,9 +45,11 @@ void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<
   const GridGeometry& g = geometry();
   if (!g.contains(c) || prior_.occupied(c)) return;
   if (delta > 0) {
-    // A return next to a known wall is that wall, seen across a cell boundary.
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
+    // A return next to a known wall is that wall, seen across a cell boundary or a little
+    // off where the map has it.
+    const int r = tolerance_cells_;
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
         const CellIndex n{c.x + dx, c.y + dy};
         if (g.contains(n) && prior_.occupied(n)) return;
       }

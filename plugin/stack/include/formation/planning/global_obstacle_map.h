@@ -15,11 +15,12 @@ namespace formation {
 ///
 /// Scan evidence is a per-cell score: a return in a cell adds one (up to 3), a beam
 /// crossing it subtracts one (down to 0); a cell becomes an obstacle at 2 and stops being
-/// one at 0, so one spurious reading or one missed return changes nothing. Returns in a
-/// cell next to a prior obstacle are taken as that obstacle and add nothing.
+/// one at 0, so one spurious reading or one missed return changes nothing. Returns within
+/// `prior_wall_tolerance_m` of a prior obstacle's cell (at least its 8 neighbours) are
+/// taken as that obstacle and add nothing: a wall seen a little off where the map has it.
 class GlobalObstacleMap {
  public:
-  GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m);
+  GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m, double prior_wall_tolerance_m = 0.0);
 
   const GridGeometry& geometry() const { return inflated_.geometry(); }
   bool blocked(const CellIndex& c) const { return inflated_.blocked(c); }
@@ -38,6 +39,7 @@ class GlobalObstacleMap {
   OccupancyGrid prior_;
   InflatedObstacles inflated_;
   std::vector<std::int8_t> score_;
+  int tolerance_cells_ = 1;
 };
 
 }  // namespace formation

@@ -11,6 +11,11 @@ struct PlannerReactorOptions {
   /// >= 0. On 0.5 m cells a radius under 0.5 m blocks the obstacle cells alone, so a
   /// passage one robot wide stays open; the local level keeps the real clearance.
   double global_inflation_radius_m = 0.45;
+  /// Scan returns within this of a wall of the prior map are that wall, not a new
+  /// obstacle [m], >= 0 (at least the next cell). 0.1 m: in Stage a wall is seen up to a
+  /// pixel or two off the bitmap's cells, and those returns closed the narrow passage's
+  /// 1.0 m zone to E* before the leader moved.
+  double prior_wall_tolerance_m = 0.1;
   EStarOptions estar;
   /// Local level (D* Lite): a window of window_cells x window_cells cells of local
   /// resolution, moving with the leader (defaults: 160 x 0.05 m = 8 m x 8 m).
