@@ -315,6 +315,12 @@ int main(int argc, char** argv) {
         if (!scenarios.back().observations) {
           throw formation::ConfigError(path, "observations", "missing: reproduce checks a scenario's observations");
         }
+        for (std::size_t k = 0; k + 1 < scenarios.size(); ++k) {
+          if (scenarios[k].name == scenarios.back().name) {
+            throw formation::ConfigError(path, "name", "'" + scenarios.back().name + "' is also " + scenarios[k].source +
+                                                           "'s: each run's folder is named after its scenario");
+          }
+        }
       }
     } catch (const formation::ConfigError& error) {
       std::cerr << "formation-harness: " << error.what() << "\n";

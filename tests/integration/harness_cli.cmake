@@ -114,3 +114,8 @@ if(all_hold OR NOT second STREQUAL "unmet")
   message(FATAL_ERROR "summary.json: all_hold ${all_hold}, second experiment '${second}'")
 endif()
 expect_exit(2 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" --out "${WORK_DIR}/paper" --no-report)
+# Two scenarios of one name would share a folder: bad input.
+expect_exit(2 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" "${WORK_DIR}/observed.yaml" --out "${WORK_DIR}/paper3")
+if(NOT last_stderr MATCHES "name: 'observed' is also")
+  message(FATAL_ERROR "message does not name the shared name: ${last_stderr}")
+endif()
