@@ -83,7 +83,8 @@ if(NOT last_stderr MATCHES "--blackout: 'ghost' is not a robot")
 endif()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run3" --motor-failure left)
 
-# reproduce: a scenario without observations is bad input; a run whose observations do not
+# reproduce (the budget is a minute, so the exit status never depends on the machine's speed):
+# a scenario without observations is bad input; a run whose observations do not
 # all hold exits 1 and still writes its folder and the summary; one whose do, 0.
 expect_exit(2 "${HARNESS}" reproduce "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/paper")
 if(NOT last_stderr MATCHES "observations: missing")
@@ -93,12 +94,12 @@ file(WRITE "${WORK_DIR}/observed.yaml"
   "map: {yaml: ${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml}\n"
   "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
   "start: {x_m: 0, y_m: 0}\ngoal: [3, 0]\nduration_s: 30\n"
-  "observations: {control_budget_ms: 300}\n")
+  "observations: {control_budget_ms: 60000}\n")
 file(WRITE "${WORK_DIR}/unmet.yaml"
   "map: {yaml: ${SOURCE_DIR}/maps/demo/narrowing_corridor.yaml}\n"
   "formation: ${SOURCE_DIR}/plugin/config/triangle.yaml\n"
   "name: unmet\nstart: {x_m: 0, y_m: 0}\ngoal: [3, 0]\nduration_s: 1\n"
-  "observations: {control_budget_ms: 300}\n")
+  "observations: {control_budget_ms: 60000}\n")
 expect_exit(0 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" --out "${WORK_DIR}/paper" --no-report)
 expect_exit(1 "${HARNESS}" reproduce "${WORK_DIR}/observed.yaml" "${WORK_DIR}/unmet.yaml" --out "${WORK_DIR}/paper2"
             --no-report)

@@ -2,6 +2,9 @@
 // just past its characteristic place, checked against the same observations as the full
 // runs of scripts/reproduce-paper. One run per experiment, shared by its tests.
 //
+// The compute time of a control cycle against the 300 ms budget is wall-clock: it is
+// measured by scripts/reproduce-paper (and tests/benchmarks), not asserted here.
+//
 // An observation the stack does not reproduce is a DISABLED_ test here, named for it, so it
 // is listed in every test run, fails when run (--gtest_also_run_disabled_tests) and is to
 // be enabled once the stack shows it; README, "Reproducing the paper", gives the figures.
@@ -52,7 +55,6 @@ const ObservedRun& observed(const std::string& experiment) {
 TEST(ThreeCorridors, IsCollisionFreeAndReachesTheGoal) {
   EXPECT_TRUE(holds("three_corridors", "collision_free"));
   EXPECT_TRUE(holds("three_corridors", "goal_reached"));
-  EXPECT_TRUE(holds("three_corridors", "control_cycle_within_budget"));
 }
 TEST(ThreeCorridors, DeformsInsideTheNarrowing) {
   EXPECT_TRUE(holds("three_corridors", "deformed_in:narrowing of corridor 2"));
@@ -65,16 +67,10 @@ TEST(ThreeCorridors, DISABLED_TurnsSmoothly) { EXPECT_TRUE(holds("three_corridor
 
 // Campus: the blocked street makes the leader replan; no collision on the way.
 TEST(Campus, ReplansAroundTheBlockedStreet) { EXPECT_TRUE(holds("campus", "replans_around:blocked main street")); }
-TEST(Campus, IsCollisionFreeWithPeopleAbout) {
-  EXPECT_TRUE(holds("campus", "collision_free"));
-  EXPECT_TRUE(holds("campus", "control_cycle_within_budget"));
-}
+TEST(Campus, IsCollisionFreeWithPeopleAbout) { EXPECT_TRUE(holds("campus", "collision_free")); }
 
 // Narrow passage, as with the real robots.
-TEST(NarrowPassage, IsCollisionFreeWithinTheBudget) {
-  EXPECT_TRUE(holds("narrow_passage", "collision_free"));
-  EXPECT_TRUE(holds("narrow_passage", "control_cycle_within_budget"));
-}
+TEST(NarrowPassage, IsCollisionFree) { EXPECT_TRUE(holds("narrow_passage", "collision_free")); }
 TEST(NarrowPassage, CommandedAndActualVelocitiesStayClose) {
   EXPECT_TRUE(holds("narrow_passage", "velocity_tracking"));
 }
