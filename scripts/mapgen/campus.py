@@ -3,9 +3,9 @@
 0.1 m a pixel, origin (0, 0), 100 m x 100 m, closed by a 0.5 m wall. Free ground with
 buildings drawn in; every street is 8 m wide (three formation widths: the triangle is 2.3 m
 over its footprints), every passage between buildings 6 m, 1.85 m each side of the formation.
-(The followers on the inside of the right-angle turns into and out of the passages touch the
-buildings' corners in 8 of 12 seeds, with 4 m passages as with 6 m: README, "Reproducing the
-paper".)
+(Before the stack's segment-end repulsion, the followers on the inside of the right-angle
+turns into and out of the passages touched the buildings' corners in 8 of 12 seeds, with 4 m
+passages as with 6 m; with it, in none of 100.)
 
 - The square where the fire starts: x 5-25, y 40-60, with a fountain (a 1.5 m disc) in
   its south-west quarter. The start is at (12, 50), heading 0: the leader faces the main
