@@ -32,21 +32,24 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
       ++out->outside_influence_zone;
       continue;
     }
+    const Eigen::Vector2d ut_line = segment.direction();
+    // Foot of the perpendicular from the robot centre (the origin) to the line.
+    const Eigen::Vector2d foot = segment.start_m - segment.start_m.dot(ut_line) * ut_line;
     if (!in_influence_zone(segment, options.influence_zone_margin_m)) {
       ++out->outside_influence_zone;
-      if (!options.endpoint_repulsion) continue;
-      const Eigen::Vector2d& end =
-          segment.start_m.squaredNorm() <= segment.end_m.squaredNorm() ? segment.start_m : segment.end_m;
-      const Eigen::Vector2d ut_line = segment.direction();
-      const Eigen::Vector2d foot = segment.start_m - segment.start_m.dot(ut_line) * ut_line;
+      // Beyond the zone: pushed off the line, k / d^2 with d to the nearer end, only for
+      // lines along the robot's heading (endpoint_max_angle_rad, robot frame x).
+      if (!options.endpoint_repulsion || foot.norm() <= kOnLine_m ||
+          std::abs(ut_line.x()) < std::cos(options.endpoint_max_angle_rad)) {
+        continue;
+      }
       SegmentForce force;
       force.segment_robot = segment;
       force.from_endpoint = true;
-      force.distance_m = end.norm();
-      // Only lines along the robot's heading (endpoint_max_angle_rad, robot frame x).
-      if (foot.norm() <= kOnLine_m || std::abs(ut_line.x()) < std::cos(options.endpoint_max_angle_rad)) continue;
-      const double magnitude_N = options.repulsion_gain_Nm2 / (force.distance_m * force.distance_m);
-      const SaturatedVector bounded = saturate_norm(-foot / foot.norm() * magnitude_N, options.max_segment_force_N);
+      force.distance_m = std::sqrt(std::min(segment.start_m.squaredNorm(), segment.end_m.squaredNorm()));
+      const SaturatedVector bounded =
+          saturate_norm(-foot / foot.norm() * (options.repulsion_gain_Nm2 / (force.distance_m * force.distance_m)),
+                        options.max_segment_force_N);
       force.repulsive_robot_N = bounded.value;
       force.saturated = bounded.saturated;
       sum += bounded.value;
@@ -55,9 +58,6 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
     }
     SegmentForce force;
     force.segment_robot = segment;
-    const Eigen::Vector2d ut_line = segment.direction();
-    // Foot of the perpendicular from the robot centre (the origin) to the line.
-    const Eigen::Vector2d foot = segment.start_m - segment.start_m.dot(ut_line) * ut_line;
     force.distance_m = foot.norm();
 
     Eigen::Vector2d un;
