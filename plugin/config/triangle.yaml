@@ -65,7 +65,8 @@ controller:
   scan_timeout_s: 0.5
   stale_teammate_policy: brake
   max_total_force_N: 40.0
-  braking_limit: true      # forward speed <= what stops short of the nearest return ahead
+  drive_backward: false    # the laser sees ahead only: forward speed >= 0
+  braking_limit: true      # forward speed <= what stops short of the nearest return ahead or on its arc
   footprint_length_m: 0.51
   footprint_width_m: 0.50
   stop_margin_m: 0.15

@@ -268,5 +268,11 @@ planner: {slow_down_min_fraction: 0.5, prior_wall_tolerance_m: 0.2}
   expect_rejected(with("planner: {prior_wall_tolerance_m: -0.1}\n"), {"planner.prior_wall_tolerance_m", "-0.1"});
 }
 
+TEST(LoadFormationConfig, BackingUpIsOffUnlessAsked) {
+  EXPECT_FALSE(parse_formation_config(kMinimal, "team.yaml").controller.drive_backward);
+  EXPECT_TRUE(parse_formation_config(with("controller: {drive_backward: true}\n"), "team.yaml").controller.drive_backward);
+  expect_rejected(with("controller: {drive_backward: sometimes}\n"), {"controller.drive_backward", "sometimes"});
+}
+
 }  // namespace
 }  // namespace formation

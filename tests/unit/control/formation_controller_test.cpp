@@ -84,11 +84,27 @@ TEST(BrakingLimit, FreeDistanceAheadCountsOnlyTheStripTheFootprintSweeps) {
   ScanPoints points;
   points.points_robot_m = {{1.0, 0.3}, {2.0, 0.0}, {-1.0, 0.0}, {0.9, -0.24}};
   // (1.0, 0.3) is beside the strip, (-1, 0) behind; (0.9, -0.24) is the nearest in it.
-  EXPECT_NEAR(free_distance_ahead_m(points, options), 0.9 - 0.255, 1e-12);
+  EXPECT_NEAR(free_distance_ahead_m(points, 0.0, options), 0.9 - 0.255, 1e-12);
   points.points_robot_m = {{0.1, 0.0}};  // inside the footprint already
-  EXPECT_EQ(free_distance_ahead_m(points, options), 0.0);
+  EXPECT_EQ(free_distance_ahead_m(points, 0.0, options), 0.0);
   points.points_robot_m.clear();
-  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, options)));
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, 0.0, options)));
+}
+
+// A wall 0.35 m to the right of the robot's centre, parallel to its heading: 0.10 m beside
+// its footprint. Straight on, or turning away, the robot never reaches it; turning towards
+// it, the braking limit sees it. On an arc the strip straight ahead still counts.
+TEST(BrakingLimit, FreeDistanceAheadFollowsTheArcTheRobotTurnsOn) {
+  ControllerOptions options;
+  ScanPoints points;
+  for (int i = 1; i <= 200; ++i) points.points_robot_m.emplace_back(0.01 * i, -0.35);
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, 0.0, options)));
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, 1.0, options)));
+  const double towards_m = free_distance_ahead_m(points, -1.0, options);
+  EXPECT_GT(towards_m, 0.0);
+  EXPECT_LT(towards_m, 0.5);
+  points.points_robot_m.emplace_back(0.5, 0.0);  // in the strip straight ahead
+  EXPECT_LE(free_distance_ahead_m(points, 1.0, options), 0.5 - 0.255);
 }
 
 // A follower far behind its rest place, pulled forward at the link bound, with a teammate's
@@ -126,6 +142,37 @@ TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
       EXPECT_GT(fastest, 0.9 * bound);  // and it does drive up to it
     } else {
       EXPECT_GT(fastest, bound);  // the structure alone would drive on
+    }
+  }
+}
+
+// A follower 0.8 m ahead of its rest place, in free space: its springs pull it straight
+// back. It stops rather than backs up blind, unless asked to drive backward, when it
+// reverses at up to max_reverse_mps.
+TEST(FormationController, AFollowerPulledBackwardDoesNotReverseUnlessAllowed) {
+  FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  team[1]->T_world_robot.translation_m += Eigen::Vector2d(0.8, 0.0);
+  for (const bool backward : {false, true}) {
+    config.controller.drive_backward = backward;
+    FormationController controller(config, 1);
+    ControlOutput out;
+    double slowest = 0.0;
+    for (int k = 0; k < 20; ++k) {
+      const double now = 1.0 + 0.1 * k;
+      auto fresh = team;
+      for (auto& state : fresh) state->stamp_s = now;
+      const LaserScan scan = empty_scan(now);
+      controller.step(input_for(1, fresh, &scan, now), &out);
+      ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+      ASSERT_LT(out.diagnostics.total_robot_N.x(), 0.0);
+      slowest = std::min(slowest, out.command.linear_mps);
+    }
+    if (backward) {
+      EXPECT_LT(slowest, -0.1);
+      EXPECT_GE(slowest, -config.motion_limits.max_reverse_mps);
+    } else {
+      EXPECT_EQ(slowest, 0.0);
     }
   }
 }

@@ -282,6 +282,7 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
       "stale_teammate_policy", c->stale_teammate_policy,
       {{"brake", StaleTeammatePolicy::kBrake}, {"drop_links", StaleTeammatePolicy::kDropLinks}});
   c->max_total_force_N = r.real("max_total_force_N", c->max_total_force_N, positive());
+  c->drive_backward = r.boolean("drive_backward", c->drive_backward);
   c->braking_limit = r.boolean("braking_limit", c->braking_limit);
   c->footprint_length_m = r.real("footprint_length_m", c->footprint_length_m, positive());
   c->footprint_width_m = r.real("footprint_width_m", c->footprint_width_m, positive());

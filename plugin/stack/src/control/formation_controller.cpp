@@ -6,23 +6,40 @@
 #include <stdexcept>
 
 #include "formation/common/saturation.h"
+#include "formation/control/free_arc.h"
 
 namespace formation {
+namespace {
 
-double free_distance_ahead_m(const ScanPoints& points, const ControllerOptions& options) {
-  const double half_length = 0.5 * options.footprint_length_m, half_width = 0.5 * options.footprint_width_m;
-  double free_m = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& p : points.points_robot_m) {
-    if (p.x() > 0.0 && std::abs(p.y()) <= half_width) free_m = std::min(free_m, std::max(0.0, p.x() - half_length));
-  }
-  return free_m;
+// How far along its arc the braking-distance limit looks [m]: beyond a Pioneer's stopping
+// distance from full speed, 0.7^2 / (2 * 0.5) m, plus a stop margin.
+constexpr double kBrakingHorizon_m = 1.5;
+// Step along the arc [m]: the free distance errs short by less than this.
+constexpr double kArcStep_m = 0.02;
+
+// The motion generator's limits: the robot's own, with no reverse unless the robot may
+// drive backward (ControllerOptions::drive_backward).
+MotionLimits generator_limits(const FormationConfig& config) {
+  MotionLimits limits = config.motion_limits;
+  if (!config.controller.drive_backward) limits.max_reverse_mps = 0.0;
+  return limits;
+}
+
+}  // namespace
+
+double free_distance_ahead_m(const ScanPoints& points, double curvature_per_m, const ControllerOptions& options) {
+  const Footprint footprint{options.footprint_length_m, options.footprint_width_m};
+  const double straight_m = free_arc_length_m(points.points_robot_m, 0.0, footprint, kBrakingHorizon_m, kArcStep_m);
+  if (curvature_per_m == 0.0) return straight_m;
+  return std::min(straight_m,
+                  free_arc_length_m(points.points_robot_m, curvature_per_m, footprint, kBrakingHorizon_m, kArcStep_m));
 }
 
 FormationController::FormationController(const FormationConfig& config, RobotIndex self)
     : config_(config),
       self_(self),
       scan_pipeline_(config.scan),
-      motion_(config.motion_model, config.motion_limits),
+      motion_(config.motion_model, generator_limits(config)),
       endpoints_(config.formation.robot_count()),
       linked_(config.formation.robot_count(), false) {
   for (RobotIndex k = 0; k < config_.formation.robot_count(); ++k) {
@@ -184,7 +201,11 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
   double max_forward_mps = std::numeric_limits<double>::infinity();
   if (!is_leader() && options.braking_limit) {
-    diag.free_distance_ahead_m = free_distance_ahead_m(diag.scan.kept, options);
+    // The arc the robot is on: the motion generator's state, the velocity it commands.
+    const VelocityCommand& moving = motion_.state();
+    const double curvature_per_m =
+        moving.linear_mps > config_.motion_limits.deadband_linear_mps ? moving.angular_radps / moving.linear_mps : 0.0;
+    diag.free_distance_ahead_m = free_distance_ahead_m(diag.scan.kept, curvature_per_m, options);
     const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
     max_forward_mps = std::sqrt(2.0 * config_.motion_limits.max_linear_accel_mps2 * room_m);
   }

@@ -25,11 +25,21 @@ struct ControllerOptions {
   /// Bound on the total force F_i or F_L handed to the motion generator [N], > 0.
   double max_total_force_N = 40.0;
 
+  /// Backing up, open point decided here: the paper's robots see ahead only (a 180-degree
+  /// laser), and a force pointing behind a robot, a follower's springs or the leader's
+  /// held by its followers, drove it backwards into walls it had never seen (the three
+  /// corridors: the leader and the right follower at the narrowing's exit). When false
+  /// (the default) the forward speed is held at or above 0, whatever
+  /// MotionLimits::max_reverse_mps allows: a backward force slows and stops the robot, and
+  /// its sideways part still turns it. True restores the paper's model.
+  bool drive_backward = false;
   /// The braking-distance limit, a safety layer beyond the paper: a follower's forward
   /// speed is held to what it can stop from, at its linear acceleration limit, before the
-  /// nearest return in the strip its footprint sweeps ahead, less `stop_margin_m`. The
+  /// nearest return its footprint would reach, less `stop_margin_m`: straight ahead or
+  /// along the arc it is turning on (free_distance_ahead_m), whichever is nearer. The
   /// structure's forces alone let a follower pulled by its leader ram a teammate that
-  /// had stopped in a narrow passage.
+  /// had stopped in a narrow passage; with the straight strip alone, a follower turning
+  /// towards a wall closed on it faster than it could brake.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;

@@ -52,10 +52,14 @@ struct ControlOutput {
 /// AngleReference::kLeaderHeading a follower's torsional links also need the leader's
 /// heading, so for a follower with torsional links a stale leader counts as a stale
 /// teammate even when the two are not linked.
-/// Distance from the front of the footprint to the nearest of `points` (robot frame) in the
-/// strip the footprint sweeps straight ahead [m]; +inf when none lies there, 0 when one is
-/// inside the footprint already. The braking-distance limit's input.
-double free_distance_ahead_m(const ScanPoints& points, const ControllerOptions& options);
+/// How far the robot can drive forward before its footprint (ControllerOptions) touches one
+/// of `points` (robot frame) [m]: the smaller of the distance straight ahead and the one
+/// along the arc of `curvature_per_m` (1/m, positive turning left; 0: straight only), each
+/// as free_arc_length_m computes it up to 1.5 m in 0.02 m steps; +inf when neither path
+/// reaches a point, 0 when one is under the footprint already. The braking-distance
+/// limit's input: a follower turning towards a wall closes on it faster than the distance
+/// straight ahead shows.
+double free_distance_ahead_m(const ScanPoints& points, double curvature_per_m, const ControllerOptions& options);
 
 class FormationController {
  public:

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace formation {
+
+/// A rectangular footprint centred on the robot's origin (robot frame: x forward, y left).
+struct Footprint {
+  double length_m = 0.51;  ///< along x [m], > 0
+  double width_m = 0.50;   ///< along y [m], > 0
+};
+
+/// How far the robot's centre can drive forward along the arc of constant curvature
+/// `curvature_per_m` (1/m, positive turning left; 0: straight ahead) before its footprint
+/// first covers one of `points_robot_m` (robot frame at the start of the arc, m) [m].
+///
+/// Only points ahead of the robot's centre (x > 0) count: a laser that looks forward sees
+/// nothing else, and a point beside or behind the centre that the body moves away from is
+/// not in its way. The arc is followed in steps of at most `step_m` (> 0) up to
+/// `horizon_m` (>= 0); the answer is the last step before contact (0 when a point is
+/// already under the footprint), so it errs short by less than one step, and it is
+/// +infinity when no point is reached within the horizon. Straight ahead the answer is
+/// exact: the distance from the footprint's front edge to the nearest point in the strip
+/// it sweeps.
+double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, double curvature_per_m,
+                         const Footprint& footprint, double horizon_m, double step_m);
+
+}  // namespace formation

@@ -1,0 +1,55 @@
+#include "formation/control/free_arc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace formation {
+namespace {
+
+// Below this |curvature| [1/m] the arc is taken as straight (a radius of 1 km).
+constexpr double kStraightCurvature_per_m = 1e-3;
+
+// True when `p` (robot frame at the arc's start) lies under the footprint placed at arc
+// length s_m along the arc of curvature k.
+bool covered_at(const Eigen::Vector2d& p, double k, double s_m, double half_length_m, double half_width_m) {
+  const double heading = k * s_m;
+  const double c = std::cos(heading), sn = std::sin(heading);
+  const Eigen::Vector2d origin(std::sin(heading) / k, (1.0 - std::cos(heading)) / k);
+  const Eigen::Vector2d d = p - origin;
+  const double x = c * d.x() + sn * d.y();
+  const double y = -sn * d.x() + c * d.y();
+  return std::abs(x) <= half_length_m && std::abs(y) <= half_width_m;
+}
+
+}  // namespace
+
+double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, double curvature_per_m,
+                         const Footprint& footprint, double horizon_m, double step_m) {
+  const double half_length_m = 0.5 * footprint.length_m, half_width_m = 0.5 * footprint.width_m;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (std::abs(curvature_per_m) < kStraightCurvature_per_m) {
+    double free_m = kInfinity;
+    for (const Eigen::Vector2d& p : points_robot_m) {
+      if (p.x() > 0.0 && std::abs(p.y()) <= half_width_m) free_m = std::min(free_m, std::max(0.0, p.x() - half_length_m));
+    }
+    return free_m <= horizon_m ? free_m : kInfinity;
+  }
+  // Each point ahead is tested from the first step on; a point is reached at most once.
+  const int steps = static_cast<int>(std::ceil(horizon_m / step_m));
+  double free_m = kInfinity;
+  for (const Eigen::Vector2d& p : points_robot_m) {
+    if (p.x() <= 0.0) continue;
+    for (int i = 0; i <= steps; ++i) {
+      const double s_m = std::min(horizon_m, i * step_m);
+      if ((i - 1) * step_m >= free_m) break;  // cannot be reached sooner than one found before
+      if (covered_at(p, curvature_per_m, s_m, half_length_m, half_width_m)) {
+        free_m = i == 0 ? 0.0 : std::min(horizon_m, (i - 1) * step_m);
+        break;
+      }
+    }
+  }
+  return free_m;
+}
+
+}  // namespace formation

@@ -1,0 +1,61 @@
+// The free arc length behind the braking-distance limit, against the geometry of a
+// rectangle driven along a circle.
+#include "formation/control/free_arc.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace formation {
+namespace {
+
+constexpr double kStep_m = 0.005;
+constexpr double kHorizon_m = 3.0;
+
+// A point on the centre's own arc, s0 along it: in the frame of the footprint placed s
+// along the arc it lies at angle phi = k (s0 - s) round the circle, x = sin(phi) / k ahead
+// of the centre, so the front edge (x = L/2) meets it at s = s0 - asin(k L/2) / k.
+TEST(FreeArc, APointOnTheCentresArcIsMetByTheFrontEdge) {
+  const Footprint footprint{0.51, 0.50};
+  for (const double k : {0.5, -0.5, 1.5, -2.0}) {
+    const double s0_m = 1.2;
+    const Eigen::Vector2d on_arc(std::sin(k * s0_m) / k, (1.0 - std::cos(k * s0_m)) / k);
+    const double expected_m = s0_m - std::asin(k * 0.255) / k;
+    const double free_m = free_arc_length_m({on_arc}, k, footprint, kHorizon_m, kStep_m);
+    EXPECT_LE(free_m, expected_m) << "k " << k;
+    EXPECT_GT(free_m, expected_m - kStep_m) << "k " << k;
+  }
+}
+
+TEST(FreeArc, StraightAheadIsExactAndIgnoresPointsBesideOrBehind) {
+  const Footprint footprint{0.51, 0.50};
+  const std::vector<Eigen::Vector2d> points = {{1.0, 0.26}, {-0.5, 0.0}, {0.8, -0.25}};
+  EXPECT_NEAR(free_arc_length_m(points, 0.0, footprint, kHorizon_m, kStep_m), 0.8 - 0.255, 1e-12);
+  EXPECT_TRUE(std::isinf(free_arc_length_m({{1.0, 0.26}}, 0.0, footprint, kHorizon_m, kStep_m)));
+  // Beyond the horizon nothing is reached.
+  EXPECT_TRUE(std::isinf(free_arc_length_m({{5.0, 0.0}}, 0.0, footprint, kHorizon_m, kStep_m)));
+}
+
+// The outer front corner of a footprint turning with radius R round the centre of the
+// turn sweeps out to sqrt((R + W/2)^2 + (L/2)^2): a point just outside that circle is never
+// reached, one just inside it is, and the inner side sweeps in to R - W/2.
+TEST(FreeArc, TheSweptAnnulusBoundsWhatATurnReaches) {
+  const Footprint footprint{0.51, 0.50};
+  const double k = -1.0;  // turning right round (0, -1)
+  const Eigen::Vector2d centre(0.0, -1.0);
+  const double outer_m = std::hypot(1.0 + 0.25, 0.255), inner_m = 1.0 - 0.25;
+  // Points a quarter turn on, at the right distances from the turn's centre.
+  const Eigen::Vector2d quarter(1.0, 0.0);
+  EXPECT_TRUE(std::isinf(free_arc_length_m({centre + quarter * (outer_m + 0.01)}, k, footprint, kHorizon_m, kStep_m)));
+  EXPECT_TRUE(std::isfinite(free_arc_length_m({centre + quarter * (outer_m - 0.01)}, k, footprint, kHorizon_m, kStep_m)));
+  EXPECT_TRUE(std::isfinite(free_arc_length_m({centre + quarter * (inner_m + 0.01)}, k, footprint, kHorizon_m, kStep_m)));
+  EXPECT_TRUE(std::isinf(free_arc_length_m({centre + quarter * (inner_m - 0.01)}, k, footprint, kHorizon_m, kStep_m)));
+}
+
+TEST(FreeArc, APointUnderTheFootprintLeavesNoRoom) {
+  const Footprint footprint{0.51, 0.50};
+  EXPECT_EQ(free_arc_length_m({{0.2, 0.1}}, 0.8, footprint, kHorizon_m, kStep_m), 0.0);
+}
+
+}  // namespace
+}  // namespace formation
