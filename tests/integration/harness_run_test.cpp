@@ -58,13 +58,19 @@ TEST(HarnessRun, SameSeedGivesTheSameTrajectoryFileByteForByte) {
 TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   Scenario scenario = load_scenario(kDefault);
   // A straight-line attraction knows nothing of walls: aimed past the narrowing's wall,
-  // the leader drives into it.
+  // the leader drives into it once the braking-distance limit is off.
   scenario.leader_planner = LeaderPlanner::kStraightLine;
   scenario.goal_world_m = {12.0, 2.5};  // beyond the wall, still inside the map
+  scenario.formation.controller.braking_limit = false;
   const RunResult r = run_scenario(scenario);
   EXPECT_FALSE(r.collision_free);
   EXPECT_NE(r.collision_description.find("leader"), std::string::npos) << r.collision_description;
   EXPECT_EQ(r.min_clearance_m, 0.0);
+  // With the limit, the leader's own scan stops it short of the wall.
+  scenario.formation.controller.braking_limit = true;
+  const RunResult braked = run_scenario(scenario);
+  EXPECT_TRUE(braked.collision_free) << braked.collision_description;
+  EXPECT_GT(braked.min_clearance_m, 0.0);
 }
 
 }  // namespace

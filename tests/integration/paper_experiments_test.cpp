@@ -59,10 +59,7 @@ TEST(ThreeCorridors, IsCollisionFreeAndReachesTheGoal) {
 TEST(ThreeCorridors, DeformsInsideTheNarrowing) {
   EXPECT_TRUE(holds("three_corridors", "deformed_in:narrowing of corridor 2"));
 }
-// At the goal the shape error is 0.18 m, 12 % of the rest spacing: the leader, whose goal
-// force no longer fades below 30 % (planner.slow_down_min_fraction), arrives before the
-// followers have closed up.
-TEST(ThreeCorridors, DISABLED_TakesItsShapeBackAfterTheNarrowing) { EXPECT_TRUE(holds("three_corridors", "recovers_shape")); }
+TEST(ThreeCorridors, TakesItsShapeBackAfterTheNarrowing) { EXPECT_TRUE(holds("three_corridors", "recovers_shape")); }
 TEST(ThreeCorridors, DISABLED_TurnsSmoothly) { EXPECT_TRUE(holds("three_corridors", "smooth_motion")); }
 
 // Campus: the blocked street makes the leader replan; no collision on the way.
@@ -77,9 +74,9 @@ TEST(NarrowPassage, CommandedAndActualVelocitiesStayClose) {
 TEST(NarrowPassage, AngularPerturbationsConcentrateInTheZone) {
   EXPECT_TRUE(holds("narrow_passage", "perturbations_in:narrow zone"));
 }
-TEST(NarrowPassage, DISABLED_ReachesTheGoal) { EXPECT_TRUE(holds("narrow_passage", "goal_reached")); }
+TEST(NarrowPassage, ReachesTheGoal) { EXPECT_TRUE(holds("narrow_passage", "goal_reached")); }
 TEST(NarrowPassage, DISABLED_FollowersStayStillAtTheStart) { EXPECT_TRUE(holds("narrow_passage", "still_at_start")); }
-TEST(NarrowPassage, DISABLED_RobotsPassOneAtATime) { EXPECT_TRUE(holds("narrow_passage", "one_at_a_time:narrow zone")); }
+TEST(NarrowPassage, RobotsPassOneAtATime) { EXPECT_TRUE(holds("narrow_passage", "one_at_a_time:narrow zone")); }
 TEST(NarrowPassage, DISABLED_SecondFollowerSlowsAndTheLeaderToo) {
   EXPECT_TRUE(holds("narrow_passage", "second_follower_slows"));
   EXPECT_TRUE(holds("narrow_passage", "slow_down_reaches_leader"));

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "formation/common/angle.h"
 #include "formation/config/load_formation_config.h"
 #include "harness/sim/segment_world.h"
 
@@ -107,9 +108,16 @@ TEST(BrakingLimit, FreeDistanceAheadFollowsTheArcTheRobotTurnsOn) {
   EXPECT_LE(free_distance_ahead_m(points, 1.0, options), 0.5 - 0.255);
 }
 
+// The fastest forward speed v that, driven for one control period T and then braked at a,
+// stops within `room_m`: v T + v^2 / (2 a) = room.
+double stopping_speed_mps(const FormationConfig& config, double room_m) {
+  const double a = config.motion_limits.max_linear_accel_mps2, T = config.controller.control_period_s;
+  return std::sqrt(a * a * T * T + 2.0 * a * room_m) - a * T;
+}
+
 // A follower far behind its rest place, pulled forward at the link bound, with a teammate's
-// back 0.5 m in front of its footprint: the forward command never exceeds what stops it at
-// its acceleration limit stop_margin_m short of it, sqrt(2 a (d - margin)).
+// back 0.5 m in front of its footprint: the forward command never exceeds what stops it
+// stop_margin_m short of it, one control period late at its acceleration limit.
 TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
   FormationConfig config = triangle_config();
   auto team = team_at_rest(config, Pose2{}, 1.0);
@@ -119,7 +127,7 @@ TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
   const double front = p.x() + 0.255 + 0.5;  // the obstacle's face, 0.5 m ahead of the footprint
   const harness::SegmentWorld world({{{front, p.y() - 0.3}, {front, p.y() + 0.3}}});
   const LaserScan scan = world.scan(team[1]->T_world_robot, harness::LaserSpec{}, 1.0);
-  const double bound = std::sqrt(2.0 * config.motion_limits.max_linear_accel_mps2 * (0.5 - 0.15));
+  const double bound = stopping_speed_mps(config, 0.5 - 0.15);
   for (const bool limit : {true, false}) {
     config.controller.braking_limit = limit;
     FormationController controller(config, 1);
@@ -210,6 +218,55 @@ TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
   EXPECT_GT(rest_width.first, 0.2);
   const auto well_ahead = fastest_of_right({1.5, 0.5});
   EXPECT_FALSE(well_ahead.second);
+}
+
+// Beside is judged along the leader's heading: 'right' turned 40 degrees towards 'left',
+// which is 0.3 m ahead and 1.0 m to the side along the leader's way, has it 0.87 m ahead
+// in its own frame, but still gives way.
+TEST(GiveWay, BesideIsMeasuredAlongTheLeadersHeading) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  team[2]->T_world_robot.heading_rad = deg_to_rad(40.0);
+  team[1]->T_world_robot.translation_m = team[2]->T_world_robot.translation_m + Eigen::Vector2d(0.3, 1.0);
+  const LaserScan scan = empty_scan(1.0);
+  FormationController controller(config, 2);
+  ControlOutput out;
+  controller.step(input_for(2, team, &scan, 1.0), &out);
+  EXPECT_TRUE(out.diagnostics.giving_way);
+  // With the leader stale, its own heading is all it has: 'left' is then ahead.
+  auto stale = team;
+  stale[0]->stamp_s = 1.0 - 2.0 * config.controller.teammate_timeout_s;
+  FormationConfig dropping = config;
+  dropping.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  FormationController dropping_controller(dropping, 2);
+  dropping_controller.step(input_for(2, stale, &scan, 1.0), &out);
+  ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  EXPECT_FALSE(out.diagnostics.giving_way);
+}
+
+// The leader brakes for what its own scan shows: pulled by its planner at 20 N towards a
+// wall 0.5 m ahead of its footprint, it never drives faster than stops it short of it.
+TEST(BrakingLimit, TheLeaderBrakesForItsOwnScanToo) {
+  const FormationConfig config = triangle_config();
+  const double front = 0.255 + 0.5;
+  const harness::SegmentWorld world({{{front, -1.0}, {front, 1.0}}});
+  const double bound = stopping_speed_mps(config, 0.5 - 0.15);
+  FormationController controller(config, 0);
+  ControlOutput out;
+  double fastest = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    const double now = 1.0 + 0.1 * k;
+    const auto team = team_at_rest(config, Pose2{}, now);
+    const LaserScan scan = world.scan(Pose2{}, harness::LaserSpec{}, now);
+    ControlInput input = input_for(0, team, &scan, now);
+    input.attraction.force_world_N = {20.0, 0.0};
+    controller.step(input, &out);
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    fastest = std::max(fastest, out.command.linear_mps);
+  }
+  EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 0.5, 0.02);
+  EXPECT_LE(fastest, bound + 1e-9);
+  EXPECT_GT(fastest, 0.5 * bound);
 }
 
 TEST(FormationController, LeaderTotalIsAttractionPlusStructureOnly) {

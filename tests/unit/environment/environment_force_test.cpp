@@ -67,6 +67,53 @@ TEST(EnvironmentForce, BeyondItsEndAWallAlongTheHeadingPushesOffItsLineWithTheEn
   EXPECT_NEAR(force.total_robot_N.y(), -options.repulsion_gain_Nm2 / 0.25, 1e-6);
 }
 
+// A funnel's wall at 45 degrees ahead and to the left, its seen part beginning beyond the
+// foot of the robot's perpendicular, the leader beyond it in the narrow passage: pushed off
+// the line and guided along it towards the leader with the same k / d^2 (d to the nearer
+// end), so the sum points across the way, with no part pushing the robot back.
+TEST(EnvironmentForce, BeyondItsEndAFunnelWallGuidesTowardsTheLeaderAsInsideItsZone) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  const Eigen::Vector2d start(0.6, 0.4), along = Eigen::Vector2d(1.0, -1.0).normalized();
+  const LeaderView leader{{2.5, 0.0}, 0.0};
+  compute_environment_force({segment(start, start + 0.5 * along)}, leader, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  const SegmentForce& f = force.influential[0];
+  ASSERT_TRUE(f.from_endpoint);
+  EXPECT_FALSE(f.corridor_exception);
+  const double magnitude_N = options.repulsion_gain_Nm2 / start.squaredNorm();
+  EXPECT_NEAR((f.tangential_robot_N - magnitude_N * along).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(f.repulsive_robot_N.norm(), magnitude_N, 1e-9);
+  EXPECT_NEAR(force.total_robot_N.x(), 0.0, 1e-9);
+  EXPECT_NEAR(force.total_robot_N.y(), -std::sqrt(2.0) * magnitude_N, 1e-9);
+  // Under the corridor exception (a line along the leader's heading) no tangential part.
+  compute_environment_force({segment({0.3, 0.5}, {2.0, 0.5})}, leader, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_TRUE(force.influential[0].corridor_exception);
+  EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
+}
+
+// A follower that has turned away from a door, along the cross wall beside it: the wall's
+// seen part runs on ahead of it, away from the leader behind it (beyond the door). The
+// wall's near end is not between the robot and the leader, so the wall pushes the robot off
+// its line but does not guide it along the wall, away from the door.
+TEST(EnvironmentForce, BeyondItsEndAWallLeadingAwayFromTheLeaderDoesNotGuide) {
+  const EnvironmentForceOptions options = unbounded();
+  EnvironmentForce force;
+  const LeaderView leader{{-2.0, 0.3}, M_PI / 2.0};  // heading across the wall: no corridor exception
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, leader, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  ASSERT_TRUE(force.influential[0].from_endpoint);
+  EXPECT_FALSE(force.influential[0].corridor_exception);
+  EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
+  const double d2 = 0.4 * 0.4 + 0.6 * 0.6;
+  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -options.repulsion_gain_Nm2 / d2)).norm(), 0.0, 1e-9);
+  // The leader ahead instead, beyond the wall's near end: guided towards it.
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{3.0, 0.3}, M_PI / 2.0}, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_NEAR(force.influential[0].tangential_robot_N.x(), options.repulsion_gain_Nm2 / d2, 1e-9);
+}
+
 TEST(EnvironmentForce, AWallAcrossTheWayBeyondItsEndDoesNotPushBack) {
   const EnvironmentForceOptions options = unbounded();
   EnvironmentForce force;

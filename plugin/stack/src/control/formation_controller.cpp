@@ -17,6 +17,13 @@ constexpr double kBrakingHorizon_m = 1.5;
 // Step along the arc [m]: the free distance errs short by less than this.
 constexpr double kArcStep_m = 0.02;
 
+// The speed v [m/s] that stops within `room_m` when the robot goes on at v for one control
+// period `period_s` before it decelerates at `deceleration` [m/s^2]: v T + v^2 / (2 a) = room.
+double stopping_speed_mps(double room_m, double deceleration, double period_s) {
+  const double aT = deceleration * period_s;
+  return std::sqrt(aT * aT + 2.0 * deceleration * room_m) - aT;
+}
+
 // The motion generator's limits: the robot's own, with no reverse unless the robot may
 // drive backward (ControllerOptions::drive_backward).
 MotionLimits generator_limits(const FormationConfig& config) {
@@ -52,9 +59,14 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
 
 bool FormationController::gives_way(const ControlInput& input, const Pose2& T_world_robot) const {
   const ControllerOptions& options = config_.controller;
+  // "Beside" is judged along the formation's way, the leader's heading, when the leader is
+  // fresh: a follower turned towards its neighbour would otherwise see it "ahead".
+  Pose2 frame = T_world_robot;
+  const std::optional<RobotState>& leader = input.team[config_.formation.leader];
+  if (is_fresh(leader, input.now_s)) frame.heading_rad = leader->T_world_robot.heading_rad;
   for (RobotIndex k = 0; k < self_; ++k) {
     if (k == config_.formation.leader || !is_fresh(input.team[k], input.now_s)) continue;
-    const Eigen::Vector2d q = T_world_robot.inverse_transform_point(input.team[k]->T_world_robot.translation_m);
+    const Eigen::Vector2d q = frame.inverse_transform_point(input.team[k]->T_world_robot.translation_m);
     if (q.x() < options.give_way_ahead_m && q.x() > -options.give_way_behind_m && std::abs(q.y()) < options.give_way_side_m) {
       return true;
     }
@@ -200,14 +212,21 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_saturated = total.saturated;
   diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
   double max_forward_mps = std::numeric_limits<double>::infinity();
-  if (!is_leader() && options.braking_limit) {
-    // The arc the robot is on: the motion generator's state, the velocity it commands.
-    const VelocityCommand& moving = motion_.state();
-    const double curvature_per_m =
-        moving.linear_mps > config_.motion_limits.deadband_linear_mps ? moving.angular_radps / moving.linear_mps : 0.0;
-    diag.free_distance_ahead_m = free_distance_ahead_m(diag.scan.kept, curvature_per_m, options);
+  // The leader's scan went to its planner; its points are needed here as well. (A leader
+  // with no scan has been stopped by its planner already.)
+  if (is_leader() && options.braking_limit && input.scan != nullptr) scan_pipeline_.process(*input.scan, &diag.scan);
+  if (options.braking_limit && (!is_leader() || input.scan != nullptr)) {
+    const double a = config_.motion_limits.max_linear_accel_mps2;
+    // The arcs the robot is on and is about to drive: the motion generator's state, and
+    // this cycle's command before the speed cap. The robot turns from one to the other.
+    const auto curvature_of = [&](const VelocityCommand& c) {
+      return c.linear_mps > config_.motion_limits.deadband_linear_mps ? c.angular_radps / c.linear_mps : 0.0;
+    };
+    const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, max_forward_mps).state;
+    diag.free_distance_ahead_m = std::min(free_distance_ahead_m(diag.scan.kept, curvature_of(motion_.state()), options),
+                                          free_distance_ahead_m(diag.scan.kept, curvature_of(next), options));
     const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
-    max_forward_mps = std::sqrt(2.0 * config_.motion_limits.max_linear_accel_mps2 * room_m);
+    max_forward_mps = stopping_speed_mps(room_m, a, period_s);
   }
   if (!is_leader() && options.give_way && gives_way(input, T_world_robot)) {
     diag.giving_way = true;

@@ -11,6 +11,34 @@ namespace {
 // Below this distance the robot centre is taken to be on the segment's line [m].
 constexpr double kOnLine_m = 1e-6;
 
+// Ft of eq. 8 for a segment whose line runs along `ut_line` (robot frame): `magnitude_N`
+// along the line towards the projection of the robot-to-leader vector, unless the line lies
+// within the corridor threshold of the leader's heading (recorded in `force`).
+void add_tangential(const Eigen::Vector2d& ut_line, double magnitude_N, const LeaderView& leader,
+                    const EnvironmentForceOptions& options, SegmentForce* force) {
+  const Eigen::Vector2d leader_heading(std::cos(leader.heading_robot_rad), std::sin(leader.heading_robot_rad));
+  const double line_angle_rad = std::acos(std::min(1.0, std::abs(ut_line.dot(leader_heading))));
+  force->corridor_exception = line_angle_rad < options.corridor_angle_threshold_rad;
+  const double projection = leader.p_robot_m.dot(ut_line);
+  if (!force->corridor_exception && projection != 0.0) {
+    force->tangential_robot_N = magnitude_N * (projection > 0.0 ? ut_line : Eigen::Vector2d(-ut_line));
+  }
+}
+
+// Saturates a segment's force at max_segment_force_N, scaling both components alike so the
+// reported parts still add up to the applied force; returns the applied force.
+Eigen::Vector2d bounded_segment_force(const EnvironmentForceOptions& options, SegmentForce* force) {
+  const Eigen::Vector2d sum = force->repulsive_robot_N + force->tangential_robot_N;
+  const SaturatedVector bounded = saturate_norm(sum, options.max_segment_force_N);
+  if (bounded.saturated) {
+    const double scale = bounded.value.norm() / sum.norm();
+    force->repulsive_robot_N *= scale;
+    force->tangential_robot_N *= scale;
+    force->saturated = true;
+  }
+  return bounded.value;
+}
+
 }  // namespace
 
 bool in_influence_zone(const LineSegment& segment_robot, double margin_m) {
@@ -47,12 +75,20 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
       force.segment_robot = segment;
       force.from_endpoint = true;
       force.distance_m = std::sqrt(std::min(segment.start_m.squaredNorm(), segment.end_m.squaredNorm()));
-      const SaturatedVector bounded =
-          saturate_norm(-foot / foot.norm() * (options.repulsion_gain_Nm2 / (force.distance_m * force.distance_m)),
-                        options.max_segment_force_N);
-      force.repulsive_robot_N = bounded.value;
-      force.saturated = bounded.saturated;
-      sum += bounded.value;
+      const double magnitude_N = options.repulsion_gain_Nm2 / (force.distance_m * force.distance_m);
+      force.repulsive_robot_N = -foot / foot.norm() * magnitude_N;
+      // Ft only when the segment's near end lies between the robot and the leader along
+      // the line: a funnel's wall leading on towards the leader, not one the robot is past
+      // in the leader's direction, which would guide it away past the end of the wall.
+      if (leader) {
+        const double t_robot_m = -segment.start_m.dot(ut_line);  // the robot's projection, from start
+        const double t_leader_m = (leader->p_robot_m - segment.start_m).dot(ut_line);
+        const double length_m = segment.length_m();
+        if ((t_robot_m < 0.0 && t_leader_m > 0.0) || (t_robot_m > length_m && t_leader_m < length_m)) {
+          add_tangential(ut_line, magnitude_N, *leader, options, &force);
+        }
+      }
+      sum += bounded_segment_force(options, &force);
       out->influential.push_back(force);
       continue;
     }
@@ -75,29 +111,8 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
     }
     force.repulsive_robot_N = magnitude_N * un;
 
-    if (leader) {
-      // Corridor exception: angle between the segment's line and the leader's heading.
-      const Eigen::Vector2d leader_heading(std::cos(leader->heading_robot_rad),
-                                           std::sin(leader->heading_robot_rad));
-      const double line_angle_rad = std::acos(std::min(1.0, std::abs(ut_line.dot(leader_heading))));
-      force.corridor_exception = line_angle_rad < options.corridor_angle_threshold_rad;
-      const double projection = leader->p_robot_m.dot(ut_line);
-      if (!force.corridor_exception && projection != 0.0) {
-        force.tangential_robot_N = magnitude_N * (projection > 0.0 ? ut_line : Eigen::Vector2d(-ut_line));
-      }
-    }
-
-    const SaturatedVector bounded =
-        saturate_norm(force.repulsive_robot_N + force.tangential_robot_N, options.max_segment_force_N);
-    if (bounded.saturated) {
-      // Scale both components alike so the reported parts still add up to the applied force.
-      const double scale = bounded.value.norm() /
-                           (force.repulsive_robot_N + force.tangential_robot_N).norm();
-      force.repulsive_robot_N *= scale;
-      force.tangential_robot_N *= scale;
-      force.saturated = true;
-    }
-    sum += bounded.value;
+    if (leader) add_tangential(ut_line, magnitude_N, *leader, options, &force);
+    sum += bounded_segment_force(options, &force);
     out->influential.push_back(force);
   }
   const SaturatedVector total = saturate_norm(sum, options.max_environment_force_N);

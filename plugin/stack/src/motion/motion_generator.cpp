@@ -72,6 +72,11 @@ MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double
   return limit_and_emit(target, dt_s);
 }
 
+MotionStep MotionGenerator::preview(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps) const {
+  MotionGenerator copy = *this;
+  return copy.advance(force_robot_N, dt_s, max_forward_mps);
+}
+
 MotionStep MotionGenerator::brake(double dt_s) { return limit_and_emit({0.0, 0.0}, dt_s); }
 
 void MotionGenerator::reset(const VelocityCommand& state) { state_ = state; }

@@ -46,7 +46,7 @@ struct ControlDiagnostics {
   Eigen::Vector2d total_robot_N = Eigen::Vector2d::Zero();  ///< the same in the robot frame
   bool total_saturated = false;
   /// Free distance ahead of the footprint that the braking-distance limit used [m]
-  /// (followers; +inf when the strip ahead is clear or the limit is off).
+  /// (+inf when no path ahead reaches a return, or the limit is off).
   double free_distance_ahead_m = std::numeric_limits<double>::infinity();
   /// A follower listed before this one was beside it, so it held back (followers).
   bool giving_way = false;

@@ -33,13 +33,16 @@ struct ControllerOptions {
   /// MotionLimits::max_reverse_mps allows: a backward force slows and stops the robot, and
   /// its sideways part still turns it. True restores the paper's model.
   bool drive_backward = false;
-  /// The braking-distance limit, a safety layer beyond the paper: a follower's forward
-  /// speed is held to what it can stop from, at its linear acceleration limit, before the
-  /// nearest return its footprint would reach, less `stop_margin_m`: straight ahead or
-  /// along the arc it is turning on (free_distance_ahead_m), whichever is nearer. The
-  /// structure's forces alone let a follower pulled by its leader ram a teammate that
-  /// had stopped in a narrow passage; with the straight strip alone, a follower turning
-  /// towards a wall closed on it faster than it could brake.
+  /// The braking-distance limit, a safety layer beyond the paper: a robot's forward speed
+  /// v (the leader's too, from its own scan) is held so that driving on at v for one
+  /// control period T and then braking at its linear acceleration limit a stops it before
+  /// the nearest return its footprint would reach, less `stop_margin_m` (v T + v^2 / (2a)
+  /// = room). That return is the nearest of three paths (free_distance_ahead_m): straight
+  /// ahead, the arc of the motion generator's state (what the robot drives now) and the
+  /// arc of this cycle's command (what it turns to). The structure's forces alone let a
+  /// follower pulled by its leader ram a teammate that had stopped in a narrow passage;
+  /// with the straight strip alone, a robot turning towards a wall closed on it faster than
+  /// it could brake; without T, a 300 ms cycle covered 0.12 m unbraked at 0.4 m/s.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;
@@ -50,7 +53,11 @@ struct ControllerOptions {
   /// Giving way, a second safety layer beyond the paper: a follower holds its forward speed
   /// to `give_way_speed_mps` while a follower listed before it in the formation is beside
   /// it, by the radio's states: less than give_way_ahead_m ahead of its centre, less than
-  /// give_way_behind_m behind it, and less than give_way_side_m to either side. Two
+  /// give_way_behind_m behind it, and less than give_way_side_m to either side, ahead and
+  /// side taken along the leader's heading (its own when the leader is stale: followers
+  /// turned towards each other in a funnel saw their neighbour "ahead" and neither gave
+  /// way: the narrow passage, 100 seeds, 12 collisions measured along their own headings,
+  /// 6 along the leader's, before the braking limit looked along the next arc). Two
   /// followers entering a narrowing side by side were pulled together by their links to
   /// the leader, neither seeing the other with its laser (180 degrees, ahead); with this,
   /// one falls in behind the other. give_way_side_m stays below the rest shape's spacing

@@ -25,11 +25,17 @@ struct EnvironmentForceOptions {
   /// jambs, where the robot lies in no segment's zone and nothing holds it off the corner.
   /// With this on, a robot beyond a segment's zone is still pushed off the segment's line
   /// (the paper's normal un, so two jambs of a door push sideways, never back), with
-  /// k / d^2, d its distance to the segment's nearer end; no tangential part. The force is
+  /// k / d^2, d its distance to the segment's nearer end, and, when that end lies between
+  /// the robot and the leader's projection on the line, guided along it towards the leader
+  /// with the same magnitude (the paper's Ft). The force is
   /// continuous at the zone's edge, where that distance is the orthogonal one. (Before: a
   /// 0.3 m margin with the orthogonal distance, whose force jumps on at the margin; the
   /// follower on the inside of a right-angle turn touched the corner in 67 of 100 seeds of
-  /// the three corridors; with this, none in 30.)
+  /// the three corridors; with this, none in 30. Without the tangential part, a funnel's
+  /// wall, seen from beyond its end, pushed the followers back from the narrow passage, and
+  /// the formation stopped in front of it in 1000 seeds of 1000; with it, 670 passed and 4
+  /// collided. With it also for a wall the robot is past, 908 passed and 10 collided, and a
+  /// follower that had turned away from a door in a cross wall was held against the wall.)
   bool endpoint_repulsion = true;
   /// ... for segments whose line lies within this angle of the robot's heading [rad], in
   /// [0, pi/2]: a wall beside the robot whose seen part begins ahead of its centre (the
@@ -52,7 +58,8 @@ struct LeaderView {
 /// The force of one segment whose influence zone contains the robot.
 struct SegmentForce {
   LineSegment segment_robot;
-  /// d of eq. 7: orthogonal distance from the robot centre to the segment's line [m].
+  /// d of eq. 7: orthogonal distance from the robot centre to the segment's line [m] (to
+  /// its nearer end when from_endpoint).
   double distance_m = 0.0;
   /// Fr of eq. 7 in the robot frame [N].
   Eigen::Vector2d repulsive_robot_N = Eigen::Vector2d::Zero();
@@ -95,10 +102,11 @@ bool in_influence_zone(const LineSegment& segment_robot, double margin_m);
 /// saturated at max_segment_force_N and the sum at max_environment_force_N. A robot centre
 /// on a segment's line (d = 0, a collision) is pushed along the normal at the side of the
 /// sensor, with the bounded maximum. With endpoint_repulsion, a segment whose zone does
-/// not contain the robot still pushes it off its line (k / d^2, d to the nearer end, no
-/// tangential part) when the line lies within endpoint_max_angle_rad of the robot's
-/// heading; it is listed in `influential` with from_endpoint set and counted in
-/// outside_influence_zone. `out` is overwritten; its storage is reused.
+/// not contain the robot still acts on it when the line lies within endpoint_max_angle_rad
+/// of the robot's heading: Fr off its line, with d the distance to the segment's nearer
+/// end, and Ft along it as above when that end lies between the robot and the leader's
+/// projection on the line; it is listed in `influential` with from_endpoint set and
+/// counted in outside_influence_zone. `out` is overwritten; its storage is reused.
 void compute_environment_force(const std::vector<LineSegment>& segments_robot,
                                const std::optional<LeaderView>& leader,
                                const EnvironmentForceOptions& options, EnvironmentForce* out);

@@ -38,6 +38,9 @@ class MotionGenerator {
   /// The same, with the forward speed held to at most `max_forward_mps` (>= 0) as well as
   /// the limits: the target is capped, and the acceleration limit still applies.
   MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps);
+  /// What advance(force_robot_N, dt_s, max_forward_mps) would return, leaving the state as
+  /// it is.
+  MotionStep preview(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps) const;
 
   /// Decelerates the state towards rest at the acceleration limits over `dt_s` [s]: the
   /// safe stop. The command reaches exactly zero once the state enters the dead band.
