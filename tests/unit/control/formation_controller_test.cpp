@@ -244,6 +244,72 @@ TEST(GiveWay, BesideIsMeasuredAlongTheLeadersHeading) {
   EXPECT_FALSE(out.diagnostics.giving_way);
 }
 
+// A teammate the laser does not show (the scan is empty) but the radio does, 1.2 m ahead:
+// its footprint, widened by the stop margin (0.15 m) on every side, is in the way, so the
+// follower pulled forward drives no faster than stops it short of that.
+TEST(BrakingLimit, ATeammatesFootprintFromTheRadioIsInTheWay) {
+  // The triangle without the link between the followers, which would push them apart.
+  const FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [leader, left, right]
+  leader: leader
+  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
+  links: [{robots: [leader, left]}, {robots: [leader, right]}]
+)", "triangle_without_rear_link.yaml");
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);  // far behind: pulled
+  team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
+  const double free_m = 1.2 - (0.255 + 0.15) - 0.255;
+  const double bound = stopping_speed_mps(config, free_m - 0.15);
+  FormationController controller(config, 2);
+  ControlOutput out;
+  double fastest = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const double now = 1.0 + 0.1 * k;
+    auto fresh = team;
+    for (auto& state : fresh) state->stamp_s = now;
+    const LaserScan scan = empty_scan(now);
+    controller.step(input_for(2, fresh, &scan, now), &out);
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    fastest = std::max(fastest, out.command.linear_mps);
+  }
+  // Straight ahead exactly; along an arc short by less than its 0.02 m step.
+  EXPECT_LE(out.diagnostics.free_distance_ahead_m, free_m + 1e-9);
+  EXPECT_GT(out.diagnostics.free_distance_ahead_m, free_m - 0.02 - 1e-9);
+  EXPECT_LE(fastest, bound + 1e-9);
+  EXPECT_GT(fastest, 0.5 * bound);
+}
+
+// A teammate 0.75 m to the left, level with the robot: its widened footprint (0.40 m half
+// width) comes within the robot's corners' circle (0.357 m), so a strong pull to the left
+// turns the robot only as fast as stops it before a corner swings into it.
+TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  team[2]->T_world_robot = Pose2{{-1.2, -0.9}, 0.0};
+  team[1]->T_world_robot = Pose2{{-1.2, -0.15}, 0.0};
+  team[0]->T_world_robot = Pose2{{-1.2, 3.0}, M_PI / 2.0};  // the leader pulls it to the left
+  FormationController controller(config, 2);
+  ControlOutput out;
+  const LaserScan scan = empty_scan(1.0);
+  controller.step(input_for(2, team, &scan, 1.0), &out);
+  ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  EXPECT_LT(out.diagnostics.free_turn_left_rad, M_PI / 2.0);
+  EXPECT_LT(out.diagnostics.free_turn_right_rad, M_PI / 2.0);
+  double turned = 0.0;
+  for (int k = 1; k < 40; ++k) {
+    const double now = 1.0 + 0.1 * k;
+    auto fresh = team;
+    for (auto& state : fresh) state->stamp_s = now;
+    const LaserScan fresh_scan = empty_scan(now);
+    controller.step(input_for(2, fresh, &fresh_scan, now), &out);
+    turned += out.command.angular_radps * 0.1;
+  }
+  // Held in place (the robots do not move here), it never turns its corner into the
+  // teammate: the commands add up to less than the free angle.
+  EXPECT_LT(turned, out.diagnostics.free_turn_left_rad + 1e-9);
+}
+
 // The leader brakes for what its own scan shows: pulled by its planner at 20 N towards a
 // wall 0.5 m ahead of its footprint, it never drives faster than stops it short of it.
 TEST(BrakingLimit, TheLeaderBrakesForItsOwnScanToo) {

@@ -52,6 +52,25 @@ TEST(FreeArc, TheSweptAnnulusBoundsWhatATurnReaches) {
   EXPECT_TRUE(std::isinf(free_arc_length_m({centre + quarter * (inner_m - 0.01)}, k, footprint, kHorizon_m, kStep_m)));
 }
 
+// Turning in place by theta to the left, a point at (0, r) lies at (r sin theta, r cos theta)
+// in the turned footprint's frame: covered once r cos theta <= W/2, at theta = acos(W / 2r),
+// while r sin theta <= L/2 holds, that is for r within the corners' circle.
+TEST(FreeTurn, APointBesideTheRobotIsReachedWhenACornerSwingsRoundToIt) {
+  const Footprint footprint{0.51, 0.50};
+  const double step = 0.001;
+  for (const double r : {0.30, 0.33, 0.35}) {
+    const double expected = std::acos(0.25 / r);
+    const double left = free_turn_angle_rad({{0.0, r}}, 1.0, footprint, M_PI, step);
+    EXPECT_LE(left, expected) << r;
+    EXPECT_GT(left, expected - step) << r;
+    // By symmetry the right turn swings the rear corner round to it through the same angle.
+    EXPECT_NEAR(free_turn_angle_rad({{0.0, r}}, -1.0, footprint, M_PI, step), left, step) << r;
+  }
+  // Beyond the corners' circle, sqrt(0.255^2 + 0.25^2) = 0.357 m, no turn reaches it.
+  EXPECT_TRUE(std::isinf(free_turn_angle_rad({{0.0, 0.36}}, 1.0, footprint, M_PI, step)));
+  EXPECT_EQ(free_turn_angle_rad({{0.1, 0.1}}, 1.0, footprint, M_PI, step), 0.0);
+}
+
 TEST(FreeArc, APointUnderTheFootprintLeavesNoRoom) {
   const Footprint footprint{0.51, 0.50};
   EXPECT_EQ(free_arc_length_m({{0.2, 0.1}}, 0.8, footprint, kHorizon_m, kStep_m), 0.0);

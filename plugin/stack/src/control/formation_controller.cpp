@@ -17,11 +17,37 @@ constexpr double kBrakingHorizon_m = 1.5;
 // Step along the arc [m]: the free distance errs short by less than this.
 constexpr double kArcStep_m = 0.02;
 
-// The speed v [m/s] that stops within `room_m` when the robot goes on at v for one control
-// period `period_s` before it decelerates at `deceleration` [m/s^2]: v T + v^2 / (2 a) = room.
-double stopping_speed_mps(double room_m, double deceleration, double period_s) {
+// How far a turn in place is looked at, its step, and the angle kept free [rad]: a quarter
+// turn, a degree, 3 degrees.
+constexpr double kTurnHorizon_rad = M_PI / 2.0;
+constexpr double kTurnStep_rad = M_PI / 180.0;
+constexpr double kTurnMargin_rad = 3.0 * M_PI / 180.0;
+
+// The speed v that stops within `room` when the robot goes on at v for one control period
+// `period_s` [s] before it decelerates at `deceleration`: v T + v^2 / (2 a) = room. Linear
+// (room m, a m/s^2, v m/s) or angular (rad, rad/s^2, rad/s).
+double stopping_speed(double room, double deceleration, double period_s) {
   const double aT = deceleration * period_s;
-  return std::sqrt(aT * aT + 2.0 * deceleration * room_m) - aT;
+  return std::sqrt(aT * aT + 2.0 * deceleration * room) - aT;
+}
+
+// Spacing of the points laid round a teammate's footprint for the braking limit [m].
+constexpr double kOutlineSpacing_m = 0.05;
+
+// Appends points along the outline of a footprint placed at T_robot_teammate (this robot's
+// frame), no more than kOutlineSpacing_m apart.
+void append_footprint_outline(const Pose2& T_robot_teammate, const Footprint& footprint,
+                              std::vector<Eigen::Vector2d>* points_robot_m) {
+  const double hl = 0.5 * footprint.length_m, hw = 0.5 * footprint.width_m;
+  const Eigen::Vector2d corners[4] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2d& a = corners[c];
+    const Eigen::Vector2d& b = corners[(c + 1) % 4];
+    const int steps = static_cast<int>(std::ceil((b - a).norm() / kOutlineSpacing_m));
+    for (int i = 0; i < steps; ++i) {
+      points_robot_m->push_back(T_robot_teammate.transform_point(a + (b - a) * (static_cast<double>(i) / steps)));
+    }
+  }
 }
 
 // The motion generator's limits: the robot's own, with no reverse unless the robot may
@@ -118,6 +144,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_robot_N.setZero();
   diag.total_saturated = false;
   diag.free_distance_ahead_m = std::numeric_limits<double>::infinity();
+  diag.free_turn_left_rad = std::numeric_limits<double>::infinity();
+  diag.free_turn_right_rad = std::numeric_limits<double>::infinity();
   diag.giving_way = false;
 
   if (!input.own.is_finite() || !std::isfinite(input.now_s)) {
@@ -211,7 +239,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_world_N = total.value;
   diag.total_saturated = total.saturated;
   diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
-  double max_forward_mps = std::numeric_limits<double>::infinity();
+  SpeedCaps caps;
   // The leader's scan went to its planner; its points are needed here as well. (A leader
   // with no scan has been stopped by its planner already.)
   if (is_leader() && options.braking_limit && input.scan != nullptr) scan_pipeline_.process(*input.scan, &diag.scan);
@@ -222,17 +250,38 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     const auto curvature_of = [&](const VelocityCommand& c) {
       return c.linear_mps > config_.motion_limits.deadband_linear_mps ? c.angular_radps / c.linear_mps : 0.0;
     };
-    const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, max_forward_mps).state;
-    diag.free_distance_ahead_m = std::min(free_distance_ahead_m(diag.scan.kept, curvature_of(motion_.state()), options),
-                                          free_distance_ahead_m(diag.scan.kept, curvature_of(next), options));
+    // What may be in the way: the scan's returns and, from the radio, the footprints of
+    // fresh teammates, which a forward laser does not see beside the robot.
+    obstacles_.points_robot_m = diag.scan.kept.points_robot_m;
+    const Footprint footprint{options.footprint_length_m, options.footprint_width_m};
+    // A teammate moves too: its footprint is widened by the stop margin on every side.
+    const Footprint teammate_zone{footprint.length_m + 2.0 * options.stop_margin_m,
+                                  footprint.width_m + 2.0 * options.stop_margin_m};
+    for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
+      if (k == self_ || !is_fresh(input.team[k], input.now_s)) continue;
+      const Pose2& T_world_teammate = input.team[k]->T_world_robot;
+      const Pose2 T_robot_teammate{T_world_robot.inverse_transform_point(T_world_teammate.translation_m),
+                                   T_world_teammate.heading_rad - T_world_robot.heading_rad};
+      append_footprint_outline(T_robot_teammate, teammate_zone, &obstacles_.points_robot_m);
+    }
+    // Turning in place swings the corners round: the yaw rate towards a point within
+    // their reach is held to what stops short of it, as the forward speed is.
+    const double alpha = config_.motion_limits.max_angular_accel_radps2;
+    diag.free_turn_left_rad = free_turn_angle_rad(obstacles_.points_robot_m, 1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
+    diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
+    caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, period_s);
+    caps.max_right_radps = stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, period_s);
+    const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
+    diag.free_distance_ahead_m = std::min(free_distance_ahead_m(obstacles_, curvature_of(motion_.state()), options),
+                                          free_distance_ahead_m(obstacles_, curvature_of(next), options));
     const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
-    max_forward_mps = stopping_speed_mps(room_m, a, period_s);
+    caps.max_forward_mps = stopping_speed(room_m, a, period_s);
   }
   if (!is_leader() && options.give_way && gives_way(input, T_world_robot)) {
     diag.giving_way = true;
-    max_forward_mps = std::min(max_forward_mps, options.give_way_speed_mps);
+    caps.max_forward_mps = std::min(caps.max_forward_mps, options.give_way_speed_mps);
   }
-  diag.motion = motion_.advance(diag.total_robot_N, dt_s, max_forward_mps);
+  diag.motion = motion_.advance(diag.total_robot_N, dt_s, caps);
   out->command = diag.motion.command;
 }
 

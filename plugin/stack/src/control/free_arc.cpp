@@ -52,4 +52,28 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
   return free_m;
 }
 
+double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, double direction,
+                           const Footprint& footprint, double horizon_rad, double step_rad) {
+  const double half_length_m = 0.5 * footprint.length_m, half_width_m = 0.5 * footprint.width_m;
+  const double circumradius_m = std::hypot(half_length_m, half_width_m);
+  const double sign = direction >= 0.0 ? 1.0 : -1.0;
+  const int steps = static_cast<int>(std::ceil(horizon_rad / step_rad));
+  double free_rad = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : points_robot_m) {
+    if (p.norm() > circumradius_m) continue;  // beyond the corners' circle no turn reaches it
+    for (int i = 0; i <= steps; ++i) {
+      if ((i - 1) * step_rad >= free_rad) break;
+      const double angle = sign * std::min(horizon_rad, i * step_rad);
+      // The point in the frame of the footprint turned by `angle`.
+      const double c = std::cos(angle), sn = std::sin(angle);
+      const double x = c * p.x() + sn * p.y(), y = -sn * p.x() + c * p.y();
+      if (std::abs(x) <= half_length_m && std::abs(y) <= half_width_m) {
+        free_rad = i == 0 ? 0.0 : std::min(horizon_rad, (i - 1) * step_rad);
+        break;
+      }
+    }
+  }
+  return free_rad;
+}
+
 }  // namespace formation

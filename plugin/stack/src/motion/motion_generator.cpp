@@ -59,22 +59,23 @@ VelocityCommand MotionGenerator::steady_state(const Eigen::Vector2d& force_robot
 }
 
 MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double dt_s) {
-  return advance(force_robot_N, dt_s, std::numeric_limits<double>::infinity());
+  return advance(force_robot_N, dt_s, SpeedCaps{});
 }
 
-MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps) {
+MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double dt_s, const SpeedCaps& caps) {
   const VelocityCommand steady = steady_state(force_robot_N);
   const double decay_v = std::exp(-dt_s / linear_time_constant_s());
   const double decay_w = std::exp(-dt_s / angular_time_constant_s());
   VelocityCommand target{steady.linear_mps + (state_.linear_mps - steady.linear_mps) * decay_v,
                          steady.angular_radps + (state_.angular_radps - steady.angular_radps) * decay_w};
-  target.linear_mps = std::min(target.linear_mps, max_forward_mps);
+  target.linear_mps = std::min(target.linear_mps, caps.max_forward_mps);
+  target.angular_radps = std::clamp(target.angular_radps, -caps.max_right_radps, caps.max_left_radps);
   return limit_and_emit(target, dt_s);
 }
 
-MotionStep MotionGenerator::preview(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps) const {
+MotionStep MotionGenerator::preview(const Eigen::Vector2d& force_robot_N, double dt_s, const SpeedCaps& caps) const {
   MotionGenerator copy = *this;
-  return copy.advance(force_robot_N, dt_s, max_forward_mps);
+  return copy.advance(force_robot_N, dt_s, caps);
 }
 
 MotionStep MotionGenerator::brake(double dt_s) { return limit_and_emit({0.0, 0.0}, dt_s); }

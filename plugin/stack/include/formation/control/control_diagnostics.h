@@ -48,6 +48,11 @@ struct ControlDiagnostics {
   /// Free distance ahead of the footprint that the braking-distance limit used [m]
   /// (+inf when no path ahead reaches a return, or the limit is off).
   double free_distance_ahead_m = std::numeric_limits<double>::infinity();
+  /// How far the robot could turn in place to the left and to the right before its
+  /// footprint touches a return or a teammate's footprint, as the turn-rate limit used
+  /// [rad] (+inf when clear within a quarter turn, or the limit is off).
+  double free_turn_left_rad = std::numeric_limits<double>::infinity();
+  double free_turn_right_rad = std::numeric_limits<double>::infinity();
   /// A follower listed before this one was beside it, so it held back (followers).
   bool giving_way = false;
   MotionStep motion;

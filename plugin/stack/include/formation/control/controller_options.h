@@ -39,10 +39,16 @@ struct ControllerOptions {
   /// the nearest return its footprint would reach, less `stop_margin_m` (v T + v^2 / (2a)
   /// = room). That return is the nearest of three paths (free_distance_ahead_m): straight
   /// ahead, the arc of the motion generator's state (what the robot drives now) and the
-  /// arc of this cycle's command (what it turns to). The structure's forces alone let a
-  /// follower pulled by its leader ram a teammate that had stopped in a narrow passage;
-  /// with the straight strip alone, a robot turning towards a wall closed on it faster than
-  /// it could brake; without T, a 300 ms cycle covered 0.12 m unbraked at 0.4 m/s.
+  /// arc of this cycle's command (what it turns to). Returns are the scan's and, from the
+  /// radio, points round every fresh teammate's footprint widened by `stop_margin_m`
+  /// (teammates move, and a forward laser does not see one beside the robot). The yaw rate
+  /// is held likewise, at the angular acceleration limit, to what stops a turn in place
+  /// 3 degrees before a corner meets one of those points (free_turn_angle_rad). The
+  /// structure's forces alone let a follower pulled by its leader ram a teammate that had
+  /// stopped in a narrow passage; with the straight strip alone, a robot turning towards a
+  /// wall closed on it faster than it could brake; without T, a 300 ms cycle covered
+  /// 0.12 m unbraked at 0.4 m/s; without the teammates, five robots in the narrow passage
+  /// collided in 37 of 100 seeds, followers side by side turning into each other.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;

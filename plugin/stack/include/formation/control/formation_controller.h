@@ -82,6 +82,7 @@ class FormationController {
   FormationConfig config_;
   RobotIndex self_;
   ScanPipeline scan_pipeline_;
+  ScanPoints obstacles_;  // the braking limit's points, storage reused across cycles
   MotionGenerator motion_;
   std::optional<double> last_cycle_s_;
   bool has_torsional_link_ = false;

@@ -27,4 +27,13 @@ struct Footprint {
 double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, double curvature_per_m,
                          const Footprint& footprint, double horizon_m, double step_m);
 
+/// How far the robot can turn in place in the direction of `direction` (> 0: to the left,
+/// counter-clockwise; < 0: to the right) before its footprint first covers one of
+/// `points_robot_m` (robot frame, m) [rad]. Every point counts, beside and behind the
+/// centre too: a corner swings round. Turned in steps of at most `step_rad` (> 0) up to
+/// `horizon_rad` (>= 0); the answer is the last step before contact (0 when a point is
+/// under the footprint already), +infinity when no point is reached within the horizon.
+double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, double direction,
+                           const Footprint& footprint, double horizon_rad, double step_rad);
+
 }  // namespace formation

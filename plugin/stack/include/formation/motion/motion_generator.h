@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "formation/common/velocity_command.h"
@@ -19,6 +21,16 @@ struct MotionStep {
   bool in_deadband = false;
 };
 
+/// Bounds on one step's target beyond the robot's limits: what its surroundings allow now.
+struct SpeedCaps {
+  /// Fastest forward speed [m/s], >= 0.
+  double max_forward_mps = std::numeric_limits<double>::infinity();
+  /// Fastest yaw rates to the left (counter-clockwise) and to the right, each as a
+  /// positive number [rad/s], >= 0.
+  double max_left_radps = std::numeric_limits<double>::infinity();
+  double max_right_radps = std::numeric_limits<double>::infinity();
+};
+
 /// The motion generator of one robot (paper, section V): turns the total force into a
 /// feasible (v, w) command.
 ///
@@ -35,12 +47,12 @@ class MotionGenerator {
   /// Advances the state by `dt_s` [s] (> 0) under `force_robot_N`, the total force in the
   /// robot frame (x forward, y left) [N].
   MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s);
-  /// The same, with the forward speed held to at most `max_forward_mps` (>= 0) as well as
-  /// the limits: the target is capped, and the acceleration limit still applies.
-  MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps);
-  /// What advance(force_robot_N, dt_s, max_forward_mps) would return, leaving the state as
-  /// it is.
-  MotionStep preview(const Eigen::Vector2d& force_robot_N, double dt_s, double max_forward_mps) const;
+  /// The same, with the target held within `caps` as well as the limits (the
+  /// acceleration limit still applies, so a state beyond a cap comes back to it at that
+  /// limit).
+  MotionStep advance(const Eigen::Vector2d& force_robot_N, double dt_s, const SpeedCaps& caps);
+  /// What advance(force_robot_N, dt_s, caps) would return, leaving the state as it is.
+  MotionStep preview(const Eigen::Vector2d& force_robot_N, double dt_s, const SpeedCaps& caps) const;
 
   /// Decelerates the state towards rest at the acceleration limits over `dt_s` [s]: the
   /// safe stop. The command reaches exactly zero once the state enters the dead band.
