@@ -44,6 +44,21 @@ ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotSta
   return input;
 }
 
+// Steps robot `self`'s controller once every 0.1 s for `cycles` cycles from `start_s`, with
+// `team` and `scan` stamped with each cycle's time; returns every cycle's output.
+std::vector<ControlOutput> run_cycles(FormationController* controller, RobotIndex self,
+                                      std::vector<std::optional<RobotState>> team, LaserScan scan,
+                                      double start_s, int cycles) {
+  std::vector<ControlOutput> outputs(cycles);
+  for (int k = 0; k < cycles; ++k) {
+    const double now = start_s + 0.1 * k;
+    for (auto& state : team) state->stamp_s = now;
+    scan.stamp_s = now;
+    controller->step(input_for(self, team, &scan, now), &outputs[k]);
+  }
+  return outputs;
+}
+
 TEST(FormationController, FollowerAtRestShapeInFreeSpaceFeelsNoForceAndStays) {
   const FormationConfig config = triangle_config();
   const auto team = team_at_rest(config, Pose2{{2.0, 1.0}, 0.4}, 10.0);
@@ -85,11 +100,11 @@ TEST(BrakingLimit, FreeDistanceAheadCountsOnlyTheStripTheFootprintSweeps) {
   ScanPoints points;
   points.points_robot_m = {{1.0, 0.3}, {2.0, 0.0}, {-1.0, 0.0}, {0.9, -0.24}};
   // (1.0, 0.3) is beside the strip, (-1, 0) behind; (0.9, -0.24) is the nearest in it.
-  EXPECT_NEAR(free_distance_ahead_m(points, 0.0, options), 0.9 - 0.255, 1e-12);
+  EXPECT_NEAR(free_distance_ahead_m(points, {0.0}, options), 0.9 - 0.255, 1e-12);
   points.points_robot_m = {{0.1, 0.0}};  // inside the footprint already
-  EXPECT_EQ(free_distance_ahead_m(points, 0.0, options), 0.0);
+  EXPECT_EQ(free_distance_ahead_m(points, {0.0}, options), 0.0);
   points.points_robot_m.clear();
-  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, 0.0, options)));
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, {0.0}, options)));
 }
 
 // A wall 0.35 m to the right of the robot's centre, parallel to its heading: 0.10 m beside
@@ -99,13 +114,13 @@ TEST(BrakingLimit, FreeDistanceAheadFollowsTheArcTheRobotTurnsOn) {
   ControllerOptions options;
   ScanPoints points;
   for (int i = 1; i <= 200; ++i) points.points_robot_m.emplace_back(0.01 * i, -0.35);
-  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, 0.0, options)));
-  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, 1.0, options)));
-  const double towards_m = free_distance_ahead_m(points, -1.0, options);
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, {0.0}, options)));
+  EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, {1.0}, options)));
+  const double towards_m = free_distance_ahead_m(points, {-1.0}, options);
   EXPECT_GT(towards_m, 0.0);
   EXPECT_LT(towards_m, 0.5);
   points.points_robot_m.emplace_back(0.5, 0.0);  // in the strip straight ahead
-  EXPECT_LE(free_distance_ahead_m(points, 1.0, options), 0.5 - 0.255);
+  EXPECT_LE(free_distance_ahead_m(points, {1.0}, options), 0.5 - 0.255);
 }
 
 // The fastest forward speed v that, driven for one control period T and then braked at a,
@@ -131,19 +146,14 @@ TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
   for (const bool limit : {true, false}) {
     config.controller.braking_limit = limit;
     FormationController controller(config, 1);
-    ControlOutput out;
     // Two seconds of cycles: the generator accelerates from rest under the pull.
+    const std::vector<ControlOutput> outputs = run_cycles(&controller, 1, team, scan, 1.0, 20);
     double fastest = 0.0;
-    for (int k = 0; k < 20; ++k) {
-      const double now = 1.0 + 0.1 * k;
-      auto fresh = team;
-      for (auto& state : fresh) state->stamp_s = now;
-      LaserScan fresh_scan = scan;
-      fresh_scan.stamp_s = now;
-      controller.step(input_for(1, fresh, &fresh_scan, now), &out);
+    for (const ControlOutput& out : outputs) {
       ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
       fastest = std::max(fastest, out.command.linear_mps);
     }
+    const ControlOutput& out = outputs.back();
     if (limit) {
       EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 0.5, 0.02);
       EXPECT_LE(fastest, bound + 1e-9);
@@ -164,14 +174,8 @@ TEST(FormationController, AFollowerPulledBackwardDoesNotReverseUnlessAllowed) {
   for (const bool backward : {false, true}) {
     config.controller.drive_backward = backward;
     FormationController controller(config, 1);
-    ControlOutput out;
     double slowest = 0.0;
-    for (int k = 0; k < 20; ++k) {
-      const double now = 1.0 + 0.1 * k;
-      auto fresh = team;
-      for (auto& state : fresh) state->stamp_s = now;
-      const LaserScan scan = empty_scan(now);
-      controller.step(input_for(1, fresh, &scan, now), &out);
+    for (const ControlOutput& out : run_cycles(&controller, 1, team, empty_scan(1.0), 1.0, 20)) {
       ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
       ASSERT_LT(out.diagnostics.total_robot_N.x(), 0.0);
       slowest = std::min(slowest, out.command.linear_mps);
@@ -195,16 +199,9 @@ TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
     team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);  // far behind: pulled
     team[1]->T_world_robot.translation_m = team[2]->T_world_robot.translation_m + left_offset_from_right;
     FormationController controller(config, 2);
-    ControlOutput out;
     double fastest = 0.0;
     bool giving_way = false;
-    for (int k = 0; k < 30; ++k) {
-      const double now = 0.1 * k;
-      auto fresh = team;
-      for (auto& state : fresh) state->stamp_s = now;
-      LaserScan fresh_scan = scan;
-      fresh_scan.stamp_s = now;
-      controller.step(input_for(2, fresh, &fresh_scan, now), &out);
+    for (const ControlOutput& out : run_cycles(&controller, 2, team, scan, 0.0, 30)) {
       fastest = std::max(fastest, out.command.linear_mps);
       giving_way = giving_way || out.diagnostics.giving_way;
     }
@@ -262,17 +259,13 @@ formation:
   const double free_m = 1.2 - (0.255 + 0.15) - 0.255;
   const double bound = stopping_speed_mps(config, free_m - 0.15);
   FormationController controller(config, 2);
-  ControlOutput out;
+  const std::vector<ControlOutput> outputs = run_cycles(&controller, 2, team, empty_scan(1.0), 1.0, 20);
   double fastest = 0.0;
-  for (int k = 0; k < 20; ++k) {
-    const double now = 1.0 + 0.1 * k;
-    auto fresh = team;
-    for (auto& state : fresh) state->stamp_s = now;
-    const LaserScan scan = empty_scan(now);
-    controller.step(input_for(2, fresh, &scan, now), &out);
+  for (const ControlOutput& out : outputs) {
     ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
     fastest = std::max(fastest, out.command.linear_mps);
   }
+  const ControlOutput& out = outputs.back();
   // Straight ahead exactly; along an arc short by less than its 0.02 m step.
   EXPECT_LE(out.diagnostics.free_distance_ahead_m, free_m + 1e-9);
   EXPECT_GT(out.diagnostics.free_distance_ahead_m, free_m - 0.02 - 1e-9);
@@ -297,13 +290,9 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
   EXPECT_LT(out.diagnostics.free_turn_left_rad, M_PI / 2.0);
   EXPECT_LT(out.diagnostics.free_turn_right_rad, M_PI / 2.0);
   double turned = 0.0;
-  for (int k = 1; k < 40; ++k) {
-    const double now = 1.0 + 0.1 * k;
-    auto fresh = team;
-    for (auto& state : fresh) state->stamp_s = now;
-    const LaserScan fresh_scan = empty_scan(now);
-    controller.step(input_for(2, fresh, &fresh_scan, now), &out);
-    turned += out.command.angular_radps * 0.1;
+  for (const ControlOutput& later : run_cycles(&controller, 2, team, scan, 1.1, 39)) {
+    turned += later.command.angular_radps * 0.1;
+    out = later;
   }
   // Held in place (the robots do not move here), it never turns its corner into the
   // teammate: the commands add up to less than the free angle.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 
@@ -60,12 +61,20 @@ MotionLimits generator_limits(const FormationConfig& config) {
 
 }  // namespace
 
-double free_distance_ahead_m(const ScanPoints& points, double curvature_per_m, const ControllerOptions& options) {
+double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<double> curvatures_per_m,
+                             const ControllerOptions& options) {
   const Footprint footprint{options.footprint_length_m, options.footprint_width_m};
-  const double straight_m = free_arc_length_m(points.points_robot_m, 0.0, footprint, kBrakingHorizon_m, kArcStep_m);
-  if (curvature_per_m == 0.0) return straight_m;
-  return std::min(straight_m,
-                  free_arc_length_m(points.points_robot_m, curvature_per_m, footprint, kBrakingHorizon_m, kArcStep_m));
+  double free_m = free_arc_length_m(points.points_robot_m, 0.0, footprint, kBrakingHorizon_m, kArcStep_m);
+  // Straight ahead is counted already, and an arc given twice in a row is followed once.
+  double previous_per_m = 0.0;
+  for (const double curvature_per_m : curvatures_per_m) {
+    if (curvature_per_m != 0.0 && curvature_per_m != previous_per_m) {
+      free_m = std::min(free_m, free_arc_length_m(points.points_robot_m, curvature_per_m, footprint,
+                                                  kBrakingHorizon_m, kArcStep_m));
+    }
+    previous_per_m = curvature_per_m;
+  }
+  return free_m;
 }
 
 FormationController::FormationController(const FormationConfig& config, RobotIndex self)
@@ -272,8 +281,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, period_s);
     caps.max_right_radps = stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, period_s);
     const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
-    diag.free_distance_ahead_m = std::min(free_distance_ahead_m(obstacles_, curvature_of(motion_.state()), options),
-                                          free_distance_ahead_m(obstacles_, curvature_of(next), options));
+    diag.free_distance_ahead_m =
+        free_distance_ahead_m(obstacles_, {curvature_of(motion_.state()), curvature_of(next)}, options);
     const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
     caps.max_forward_mps = stopping_speed(room_m, a, period_s);
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <vector>
 
@@ -53,13 +54,14 @@ struct ControlOutput {
 /// heading, so for a follower with torsional links a stale leader counts as a stale
 /// teammate even when the two are not linked.
 /// How far the robot can drive forward before its footprint (ControllerOptions) touches one
-/// of `points` (robot frame) [m]: the smaller of the distance straight ahead and the one
-/// along the arc of `curvature_per_m` (1/m, positive turning left; 0: straight only), each
-/// as free_arc_length_m computes it up to 1.5 m in 0.02 m steps; +inf when neither path
-/// reaches a point, 0 when one is under the footprint already. The braking-distance
-/// limit's input: a follower turning towards a wall closes on it faster than the distance
-/// straight ahead shows.
-double free_distance_ahead_m(const ScanPoints& points, double curvature_per_m, const ControllerOptions& options);
+/// of `points` (robot frame) [m]: the smallest of the distance straight ahead and those
+/// along the arcs of `curvatures_per_m` (1/m, positive turning left; 0 adds nothing to
+/// straight ahead), each as free_arc_length_m computes it up to 1.5 m in 0.02 m steps;
+/// +inf when no path reaches a point, 0 when one is under the footprint already. The
+/// braking-distance limit's input: a robot turning towards a wall closes on it faster
+/// than the distance straight ahead shows.
+double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<double> curvatures_per_m,
+                             const ControllerOptions& options);
 
 class FormationController {
  public:
