@@ -97,7 +97,7 @@ planner:               # the leader's planner-reactor: E*, D* Lite, ND
   slow_down_distance_m: 1.5
   slow_down_min_fraction: 0.3
   goal_tolerance_m: 0.3
-  stuck_time_s: 15.0
+  stuck_time_s: 40.0
   stuck_distance_m: 0.25
   nd:
     sector_count: 180

@@ -87,7 +87,8 @@ TEST(DiffDriveRobot, FailedMotorsIgnoreCommandsAndBrakeToRest) {
 TEST(Faults, ALeaderThatStopsDeadStopsTheTeamWithoutACollision) {
   Scenario scenario = load_scenario(kDefault);
   scenario.faults.robot_failure = RobotFailure{RobotFailure::Kind::kMotorFailure, "leader", 5.0};
-  scenario.duration_s = 30.0;
+  // Long enough for the stuck rule to fire after the failure.
+  scenario.duration_s = 5.0 + scenario.formation.planner.stuck_time_s + 10.0;
   const RunResult r = run_scenario(scenario);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
   EXPECT_FALSE(r.goal_reached);

@@ -45,8 +45,11 @@ struct PlannerReactorOptions {
   double slow_down_min_fraction = 0.3;
   /// The goal counts as reached within this distance [m].
   double goal_tolerance_m = 0.3;
-  /// Stuck: the leader has not moved stuck_distance_m in stuck_time_s (as Player's nd).
-  double stuck_time_s = 15.0;
+  /// Stuck: the leader has not moved stuck_distance_m in stuck_time_s (as Player's nd) [s].
+  /// 40 s: a leader in a narrow passage is held by its springs while its followers sort
+  /// out who enters first at the funnel, which takes them up to half a minute; with 15 s
+  /// the team stopped in 33 of 100 seeds of the narrow passage (11 of 100 with 40 s).
+  double stuck_time_s = 40.0;
   double stuck_distance_m = 0.25;
 };
 
