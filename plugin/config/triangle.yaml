@@ -84,6 +84,7 @@ attraction:            # straight-line G_L, where the way is clear
 planner:               # the leader's planner-reactor: E*, D* Lite, ND
   global_inflation_radius_m: 0.45
   prior_wall_tolerance_m: 0.1   # returns this close to a known wall are that wall
+  global_map_range_m: 4.0       # the global map takes each beam this far
   exact_seed_radius_cells: 6.0
   local_window_cells: 160
   local_resolution_m: 0.05

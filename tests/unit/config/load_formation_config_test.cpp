@@ -254,18 +254,20 @@ namespace {
 TEST(LoadFormationConfig, ReadsTheCornerAndGoalOptions) {
   const FormationConfig config = parse_formation_config(with(R"(
 environment: {endpoint_repulsion: false, endpoint_max_angle_deg: 45}
-planner: {slow_down_min_fraction: 0.5, prior_wall_tolerance_m: 0.2}
+planner: {slow_down_min_fraction: 0.5, prior_wall_tolerance_m: 0.2, global_map_range_m: 3.0}
 )"), "team.yaml");
   EXPECT_FALSE(config.environment.endpoint_repulsion);
   EXPECT_NEAR(config.environment.endpoint_max_angle_rad, M_PI / 4.0, 1e-12);
   EXPECT_DOUBLE_EQ(config.planner.slow_down_min_fraction, 0.5);
   EXPECT_DOUBLE_EQ(config.planner.prior_wall_tolerance_m, 0.2);
+  EXPECT_DOUBLE_EQ(config.planner.global_map_range_m, 3.0);
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
   EXPECT_TRUE(defaults.environment.endpoint_repulsion);
   EXPECT_DOUBLE_EQ(defaults.planner.slow_down_min_fraction, 0.3);
   expect_rejected(with("environment: {endpoint_max_angle_deg: 95}\n"), {"environment.endpoint_max_angle_deg", "95"});
   expect_rejected(with("planner: {slow_down_min_fraction: 1.5}\n"), {"planner.slow_down_min_fraction", "1.5"});
   expect_rejected(with("planner: {prior_wall_tolerance_m: -0.1}\n"), {"planner.prior_wall_tolerance_m", "-0.1"});
+  expect_rejected(with("planner: {global_map_range_m: 0}\n"), {"planner.global_map_range_m", "0"});
 }
 
 TEST(LoadFormationConfig, BackingUpIsOffUnlessAsked) {

@@ -214,5 +214,31 @@ TEST(GlobalObstacleMap, ReturnsNearAPriorWallAreThatWall) {
   EXPECT_EQ(obstacles_after_returns(0.075, 0.0), 1u);
 }
 
+TEST(GlobalObstacleMap, UsesEachBeamUpToItsRange) {
+  // An empty prior map, x from -3 to 2 m on 0.05 m cells; the map takes beams up to 2 m.
+  const OccupancyGrid prior(GridGeometry{{-3.0, -1.0}, 0.05, 100, 40});
+  GlobalObstacleMap map(prior, 0.0, 0.0, 2.0);
+  const CellIndex target = map.geometry().cell_of({0.52, 0.0});
+  const Pose2 far{{-2.0, 0.0}, 0.0}, near{{-1.0, 0.0}, 0.0};
+  std::vector<CellIndex> flipped;
+  // Returns at x = 0.5 m seen from 2.5 m away add nothing, however often they come ...
+  for (int k = 0; k < 5; ++k) map.integrate(beam_ahead(2.5), far, &flipped);
+  EXPECT_TRUE(flipped.empty());
+  // ... and seen from 1.5 m away make an obstacle after two.
+  map.integrate(beam_ahead(1.5), near, &flipped);
+  map.integrate(beam_ahead(1.5), near, &flipped);
+  ASSERT_EQ(flipped.size(), 1u);
+  EXPECT_TRUE(map.blocked(target));
+  // A beam with no echo from 2.5 m away stops clearing at 2 m: the obstacle stays; from
+  // 1.5 m away it crosses the obstacle's cell and clears it.
+  const LaserScan no_echo = beam_ahead(8.0);
+  flipped.clear();
+  for (int k = 0; k < 5; ++k) map.integrate(no_echo, far, &flipped);
+  EXPECT_TRUE(flipped.empty());
+  EXPECT_TRUE(map.blocked(target));
+  for (int k = 0; k < 5; ++k) map.integrate(no_echo, near, &flipped);
+  EXPECT_FALSE(map.blocked(target));
+}
+
 }  // namespace
 }  // namespace formation

@@ -307,6 +307,7 @@ void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOpti
   MapReader r(ctx, node, "planner");
   p->global_inflation_radius_m = r.real("global_inflation_radius_m", p->global_inflation_radius_m, non_negative());
   p->prior_wall_tolerance_m = r.real("prior_wall_tolerance_m", p->prior_wall_tolerance_m, non_negative());
+  p->global_map_range_m = r.real("global_map_range_m", p->global_map_range_m, positive());
   p->estar.exact_seed_radius_cells = r.real("exact_seed_radius_cells", p->estar.exact_seed_radius_cells, non_negative());
   p->local_window_cells = r.integer("local_window_cells", p->local_window_cells, 16);
   p->local_resolution_m = r.real("local_resolution_m", p->local_resolution_m, positive());

@@ -16,11 +16,12 @@ constexpr int kObstacleScore = 2;
 }  // namespace
 
 GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m,
-                                     double prior_wall_tolerance_m)
+                                     double prior_wall_tolerance_m, double range_m)
     : prior_(prior),
       inflated_(prior.geometry(), inflation_radius_m),
       score_(prior.geometry().cell_count(), 0),
-      tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))) {
+      tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))),
+      range_m_(range_m) {
   std::vector<CellIndex> ignored;
   const GridGeometry& g = prior.geometry();
   for (int y = 0; y < g.height; ++y) {
@@ -66,9 +67,12 @@ void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<
 void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped) {
   const GridGeometry& g = geometry();
   for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) {
-    const CellIndex hit_cell = g.cell_of(ray.origin_world_m + ray.length_m * ray.direction_world);
+    // Beyond range_m_ the beam is not used: a return there is as if there were none.
+    const bool marks = ray.ends_on_return && ray.length_m <= range_m_;
+    const double length_m = std::min(ray.length_m, range_m_);
+    const CellIndex hit_cell = g.cell_of(ray.origin_world_m + length_m * ray.direction_world);
     // Cells the beam crossed, up to a cell short of the return, lose evidence.
-    const double clear_until = ray.length_m - (ray.ends_on_return ? g.resolution_m : 0.0);
+    const double clear_until = length_m - (marks ? g.resolution_m : 0.0);
     if (clear_until > 0.0) {
       traverse_cells(g.origin_world_m, g.resolution_m, ray.origin_world_m, ray.direction_world, clear_until,
                      [&](const CellIndex& c, double) {
@@ -76,7 +80,7 @@ void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_ro
                        return true;
                      });
     }
-    if (ray.ends_on_return) add_evidence(hit_cell, +1, flipped);
+    if (marks) add_evidence(hit_cell, +1, flipped);
   });
 }
 

@@ -10,7 +10,8 @@ namespace formation {
 
 PlannerReactor::PlannerReactor(const OccupancyGrid& prior_map, const PlannerReactorOptions& options)
     : options_(options),
-      global_map_(prior_map, options.global_inflation_radius_m, options.prior_wall_tolerance_m),
+      global_map_(prior_map, options.global_inflation_radius_m, options.prior_wall_tolerance_m,
+                  options.global_map_range_m),
       estar_(prior_map.geometry(), options.estar),
       local_map_(options.local_window_cells, options.local_resolution_m, options.local_inflation_radius_m),
       dstar_(local_map_.window(), [this](const CellIndex& c) { return local_map_.blocked(c); }),

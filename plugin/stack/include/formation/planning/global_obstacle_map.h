@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "formation/common/laser_scan.h"
@@ -18,9 +19,13 @@ namespace formation {
 /// one at 0, so one spurious reading or one missed return changes nothing. Returns within
 /// `prior_wall_tolerance_m` of a prior obstacle's cell (at least its 8 neighbours) are
 /// taken as that obstacle and add nothing: a wall seen a little off where the map has it.
+/// Each beam is used up to `range_m` from the sensor: a return farther than that adds
+/// nothing, and the cells beyond it keep their evidence.
 class GlobalObstacleMap {
  public:
-  GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m, double prior_wall_tolerance_m = 0.0);
+  /// inflation_radius_m, prior_wall_tolerance_m >= 0 and range_m > 0, all in metres.
+  GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m, double prior_wall_tolerance_m = 0.0,
+                    double range_m = std::numeric_limits<double>::infinity());
 
   const GridGeometry& geometry() const { return inflated_.geometry(); }
   bool blocked(const CellIndex& c) const { return inflated_.blocked(c); }
@@ -40,6 +45,7 @@ class GlobalObstacleMap {
   InflatedObstacles inflated_;
   std::vector<std::int8_t> score_;
   int tolerance_cells_ = 1;
+  double range_m_;
 };
 
 }  // namespace formation

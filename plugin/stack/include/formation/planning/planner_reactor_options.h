@@ -16,6 +16,11 @@ struct PlannerReactorOptions {
   /// pixel or two off the bitmap's cells, and those returns closed the narrow passage's
   /// 1.0 m zone to E* before the leader moved.
   double prior_wall_tolerance_m = 0.1;
+  /// The global map takes each beam up to this range from the sensor [m], > 0. Farther, a
+  /// heading error of half a degree (a Pioneer's localisation) puts a return more than the
+  /// tolerance above off its wall: a return 6.6 m away landed 0.13 m inside the narrow
+  /// passage's 1.0 m zone and closed it to E* (14 of 1000 seeds). 4 m: ND's range.
+  double global_map_range_m = 4.0;
   EStarOptions estar;
   /// Local level (D* Lite): a window of window_cells x window_cells cells of local
   /// resolution, moving with the leader (defaults: 160 x 0.05 m = 8 m x 8 m).
