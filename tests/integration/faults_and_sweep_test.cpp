@@ -84,6 +84,18 @@ TEST(DiffDriveRobot, FailedMotorsIgnoreCommandsAndBrakeToRest) {
   EXPECT_LT(std::abs(robot.velocity().angular_radps), 1e-6);
 }
 
+// Seeds of the sweeps that once collided, run again as they were found. Three corridors,
+// seed 802: braking towards the exit of corridor 2, the right follower kept its turn rate
+// while it slowed, turned ever tighter, and touched the corridor's wall at 78.45 s. The
+// braking limit now follows the arc of the slowed command too.
+TEST(SweptSeeds, ThreeCorridorsSeed802StaysOffTheWall) {
+  Scenario scenario = load_scenario(std::string(FORMATION_SOURCE_DIR) + "/maps/three_corridors/three_corridors.scenario.yaml");
+  scenario.seed = 802;
+  scenario.duration_s = 85.0;  // past the touch
+  const RunResult r = run_scenario(scenario);
+  EXPECT_TRUE(r.collision_free) << r.collision_description;
+}
+
 TEST(Faults, ALeaderThatStopsDeadStopsTheTeamWithoutACollision) {
   Scenario scenario = load_scenario(kDefault);
   scenario.faults.robot_failure = RobotFailure{RobotFailure::Kind::kMotorFailure, "leader", 5.0};

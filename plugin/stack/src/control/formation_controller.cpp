@@ -283,8 +283,19 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
     diag.free_distance_ahead_m =
         free_distance_ahead_m(obstacles_, {curvature_of(motion_.state()), curvature_of(next)}, options);
-    const double room_m = std::max(0.0, diag.free_distance_ahead_m - options.stop_margin_m);
-    caps.max_forward_mps = stopping_speed(room_m, a, period_s);
+    const auto speed_within = [&](double free_m) {
+      return stopping_speed(std::max(0.0, free_m - options.stop_margin_m), a, period_s);
+    };
+    caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
+    // A cap that slows the robot while its turn rate stays tightens its arc: the arc of the
+    // slowed command is followed as well (three corridors, seed 802: braking towards a
+    // corridor's exit, a follower turned ever tighter into the corridor's wall).
+    if (caps.max_forward_mps < next.linear_mps) {
+      const VelocityCommand slowed = motion_.preview(diag.total_robot_N, dt_s, caps).state;
+      diag.free_distance_ahead_m =
+          std::min(diag.free_distance_ahead_m, free_distance_ahead_m(obstacles_, {curvature_of(slowed)}, options));
+      caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
+    }
   }
   if (!is_leader() && options.give_way && gives_way(input, T_world_robot)) {
     diag.giving_way = true;

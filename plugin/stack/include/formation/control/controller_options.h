@@ -37,18 +37,21 @@ struct ControllerOptions {
   /// v (the leader's too, from its own scan) is held so that driving on at v for one
   /// control period T and then braking at its linear acceleration limit a stops it before
   /// the nearest return its footprint would reach, less `stop_margin_m` (v T + v^2 / (2a)
-  /// = room). That return is the nearest of three paths (free_distance_ahead_m): straight
-  /// ahead, the arc of the motion generator's state (what the robot drives now) and the
-  /// arc of this cycle's command (what it turns to). Returns are the scan's and, from the
-  /// radio, points round every fresh teammate's footprint widened by `stop_margin_m`
-  /// (teammates move, and a forward laser does not see one beside the robot). The yaw rate
-  /// is held likewise, at the angular acceleration limit, to what stops a turn in place
-  /// 3 degrees before a corner meets one of those points (free_turn_angle_rad). The
-  /// structure's forces alone let a follower pulled by its leader ram a teammate that had
-  /// stopped in a narrow passage; with the straight strip alone, a robot turning towards a
-  /// wall closed on it faster than it could brake; without T, a 300 ms cycle covered
-  /// 0.12 m unbraked at 0.4 m/s; without the teammates, five robots in the narrow passage
-  /// collided in 37 of 100 seeds, followers side by side turning into each other.
+  /// = room). That return is the nearest of up to four paths (free_distance_ahead_m):
+  /// straight ahead, the arc of the motion generator's state (what the robot drives now),
+  /// the arc of this cycle's command (what it turns to) and, when the limit slows that
+  /// command, the arc of the slowed one (its turn rate stays, so its arc is tighter: a
+  /// follower braking at a corridor's exit turned into the wall). Returns are the scan's
+  /// and, from the radio, points round every fresh teammate's footprint widened by
+  /// `stop_margin_m` (teammates move, and a forward laser does not see one beside the
+  /// robot). The yaw rate is held likewise, at the angular acceleration limit, to what
+  /// stops a turn in place 3 degrees before a corner meets one of those points
+  /// (free_turn_angle_rad). The structure's forces alone let a follower pulled by its
+  /// leader ram a teammate that had stopped in a narrow passage; with the straight strip
+  /// alone, a robot turning towards a wall closed on it faster than it could brake;
+  /// without T, a 300 ms cycle covered 0.12 m unbraked at 0.4 m/s; without the teammates,
+  /// five robots in the narrow passage collided in 37 of 100 seeds, followers side by side
+  /// turning into each other.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;
