@@ -290,11 +290,15 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // A cap that slows the robot while its turn rate stays tightens its arc: the arc of the
     // slowed command is followed as well (three corridors, seed 802: braking towards a
     // corridor's exit, a follower turned ever tighter into the corridor's wall).
+    // Only that arc is new: straight ahead and the other two arcs are counted already.
     if (caps.max_forward_mps < next.linear_mps) {
-      const VelocityCommand slowed = motion_.preview(diag.total_robot_N, dt_s, caps).state;
-      diag.free_distance_ahead_m =
-          std::min(diag.free_distance_ahead_m, free_distance_ahead_m(obstacles_, {curvature_of(slowed)}, options));
-      caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
+      const double slowed_per_m = curvature_of(motion_.preview(diag.total_robot_N, dt_s, caps).state);
+      if (slowed_per_m != 0.0 && slowed_per_m != curvature_of(next) && slowed_per_m != curvature_of(motion_.state())) {
+        diag.free_distance_ahead_m =
+            std::min(diag.free_distance_ahead_m, free_arc_length_m(obstacles_.points_robot_m, slowed_per_m, footprint,
+                                                                   kBrakingHorizon_m, kArcStep_m));
+        caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
+      }
     }
   }
   if (!is_leader() && options.give_way && gives_way(input, T_world_robot)) {
