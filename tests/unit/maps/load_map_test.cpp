@@ -120,6 +120,40 @@ TEST_F(MapFiles, StageBitmapRejectsBadSizeAndMissingImage) {
   const std::string image = write_png("cave.png", 2, 2, grey);
   EXPECT_THROW(load_stage_bitmap(image, {0.0, 5.0}, {0.0, 0.0}), ConfigError);
   EXPECT_THROW(load_stage_bitmap(path("none.png"), {5.0, 5.0}, {0.0, 0.0}), ConfigError);
+  // 2 x 2 pixels stretched to 10 km x 0.1 mm: square cells of 50 um, 2e8 x 2 of them.
+  try {
+    load_stage_bitmap(image, {10000.0, 0.0001}, {0.0, 0.0});
+    FAIL();
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("size"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("more than the 67108864 cells"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(MapFiles, RefusesAnImageTooLargeFromItsHeaderBeforeDecodingIt) {
+  // A PGM header claiming 423 x 4235151 pixels (1.8 GB) with four bytes of data: found by
+  // the map loader's fuzzer, which ran out of memory while the decoder allocated it.
+  write_text("huge.pgm", "P5\n423 4235151\n255\nabcd");
+  expect_rejected("image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+                  {"image", "huge.pgm", "423 x 4235151", "more than the 67108864"});
+  // Exactly at the bound the header is accepted, and the missing data is what is refused.
+  write_text("short.pgm", "P5\n8192 8192\n255\nabcd");
+  expect_rejected("image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+                  {"image", "short.pgm", "truncated", "67108864 bytes of pixels, the file holds 4"});
+}
+
+TEST_F(MapFiles, RefusesATruncatedPgmWhoseMissingPixelsWouldBeUndefined) {
+  // 3 x 2 pixels promised after a header with a comment, five given.
+  write_text("cut.pgm", "P5\n# made by hand\n3 2\n255\n\xff\xff\xff\x01\x01");
+  expect_rejected("image: cut.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+                  {"image", "cut.pgm", "truncated", "promises 6 bytes of pixels, the file holds 5"});
+  // 16-bit samples take two bytes each: twelve bytes make the same image whole.
+  write_text("wide.pgm", std::string("P5 3 2 65535\n") + std::string(12, '\xff'));
+  const OccupancyMap map =
+      load_map_server_yaml(write_text("wide.yaml", "image: wide.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"));
+  EXPECT_EQ(map.geometry.width, 3);
+  EXPECT_EQ(map.geometry.height, 2);
+  EXPECT_EQ(map.at({2, 1}), CellOccupancy::kFree);
 }
 
 TEST_F(MapFiles, RejectsMissingOrUnreadableImages) {

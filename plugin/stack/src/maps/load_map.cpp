@@ -1,10 +1,15 @@
 #include "formation/maps/load_map.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include <stb_image.h>
 
@@ -25,11 +30,64 @@ struct GreyImage {
   }
 };
 
+// The bytes of pixel data a binary PNM (P5 grey, P6 colour) header promises, and where that
+// data starts; nullopt for any other file or a header that does not parse. Netpbm's
+// header: the magic, then width, height and maxval, each after whitespace or '#' comments,
+// then a single whitespace byte.
+struct PnmLayout {
+  std::uintmax_t data_offset_bytes = 0;
+  std::uintmax_t data_bytes = 0;
+};
+std::optional<PnmLayout> read_pnm_layout(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[2] = {0, 0};
+  if (!in.read(magic, 2) || magic[0] != 'P' || (magic[1] != '5' && magic[1] != '6')) return std::nullopt;
+  std::uintmax_t fields[3] = {0, 0, 0};  // width, height, maxval
+  for (std::uintmax_t& field : fields) {
+    int c = in.get();
+    while (c == '#' || std::isspace(c)) {
+      if (c == '#') {
+        while (c != '\n' && c != std::char_traits<char>::eof()) c = in.get();
+      }
+      c = in.get();
+    }
+    if (!std::isdigit(c)) return std::nullopt;
+    for (; std::isdigit(c); c = in.get()) {
+      // Saturates past any map's size, so that the byte count below cannot overflow.
+      field = std::min<std::uintmax_t>(10 * field + static_cast<std::uintmax_t>(c - '0'), kMaxMapCells + 1);
+    }
+    if (!std::isspace(c)) return std::nullopt;
+  }
+  const std::streamoff offset = in.tellg();
+  if (offset < 0) return std::nullopt;
+  const std::uintmax_t channels = magic[1] == '5' ? 1 : 3;
+  const std::uintmax_t bytes_per_sample = fields[2] > 255 ? 2 : 1;
+  return PnmLayout{static_cast<std::uintmax_t>(offset), fields[0] * fields[1] * channels * bytes_per_sample};
+}
+
 // Decodes a PNG or binary PGM to one grey channel; `source` and `key` name the input in
 // errors.
 GreyImage decode_image(const std::string& path, const std::string& source, const std::string& key) {
   if (!std::filesystem::is_regular_file(path)) throw ConfigError(source, key, "image '" + path + "' does not exist");
   int width = 0, height = 0, channels = 0;
+  // The header alone first: the decoder allocates whatever size it claims, and it takes a
+  // binary PNM that stops short, leaving the missing pixels undefined.
+  if (stbi_info(path.c_str(), &width, &height, &channels) == 1) {
+    if (static_cast<long long>(width) * static_cast<long long>(height) > kMaxMapCells) {
+      throw ConfigError(source, key,
+                        "image '" + path + "' is " + std::to_string(width) + " x " + std::to_string(height) +
+                            " pixels, more than the " + std::to_string(kMaxMapCells) + " a map may have");
+    }
+    if (const std::optional<PnmLayout> pnm = read_pnm_layout(path)) {
+      const std::uintmax_t file_bytes = std::filesystem::file_size(path);
+      if (file_bytes < pnm->data_offset_bytes + pnm->data_bytes) {
+        throw ConfigError(source, key,
+                          "image '" + path + "' is truncated: its header promises " + std::to_string(pnm->data_bytes) +
+                              " bytes of pixels, the file holds " +
+                              std::to_string(file_bytes - std::min(file_bytes, pnm->data_offset_bytes)));
+      }
+    }
+  }
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 1),
                                                  stbi_image_free);
   if (!data) {
@@ -124,6 +182,15 @@ OccupancyMap load_stage_bitmap(const std::string& image_path, const Eigen::Vecto
   // Stage stretches the image to the model's size; the cells keep the image's pixels, and
   // a non-square stretch takes the finer of the two scales for square cells.
   const double resolution = std::min(size_m.x() / image.width, size_m.y() / image.height);
+  const double cell_count = std::round(size_m.x() / resolution) * std::round(size_m.y() / resolution);
+  if (!(cell_count <= static_cast<double>(kMaxMapCells))) {
+    std::ostringstream value;
+    value << "[" << size_m.x() << ", " << size_m.y() << "]";
+    throw ConfigError(image_path, "size",
+                      value.str() + " stretches the " + std::to_string(image.width) + " x " +
+                          std::to_string(image.height) + " pixel image to more than the " +
+                          std::to_string(kMaxMapCells) + " cells a map may have");
+  }
   OccupancyMap map;
   map.source = image_path;
   map.image_path = image_path;
