@@ -49,9 +49,12 @@ TEST(FaultInjector, DriftIsARandomWalkOfItsRate) {
   for (int robot = 0; robot < robots; ++robot) {
     for (int k = 0; k < 1000; ++k) {
       estimate.T_world_robot.translation_m.setZero();
+      estimate.position_sigma_m = 0.01;  // the localiser's own noise, each cycle afresh
       faults.drift(robot, 0.1, &estimate);
     }
     sum_sq += estimate.T_world_robot.translation_m.x() * estimate.T_world_robot.translation_m.x();
+    // The estimate says how far off it may be: its noise and the walk's deviation so far.
+    EXPECT_NEAR(estimate.position_sigma_m, std::sqrt(0.01 * 0.01 + 0.5 * 0.5), 1e-9);
   }
   EXPECT_NEAR(std::sqrt(sum_sq / robots), 0.5, 0.06);
 }
@@ -92,6 +95,24 @@ TEST(SweptSeeds, ThreeCorridorsSeed802StaysOffTheWall) {
   Scenario scenario = load_scenario(std::string(FORMATION_SOURCE_DIR) + "/maps/three_corridors/three_corridors.scenario.yaml");
   scenario.seed = 802;
   scenario.duration_s = 85.0;  // past the touch
+  const RunResult r = run_scenario(scenario);
+  EXPECT_TRUE(r.collision_free) << r.collision_description;
+}
+
+// The default experiment at the harshest levels, seed 201: after 60 s of drift the leader's
+// estimate and the left follower's put the follower 0.4 m farther from the leader than it
+// was. The leader turned in place towards it, outside its laser's view, and swung a corner
+// into it at 60.79 s. The teammate's zone now widens with the two estimates' uncertainty.
+TEST(SweptSeeds, HarshLevelsSeed201LeaderDoesNotTurnIntoAFollowerItCannotSee) {
+  Scenario scenario = load_scenario(kDefault);
+  scenario.seed = 201;
+  scenario.duration_s = 65.0;  // past the touch
+  scenario.laser.range_noise_sigma_m = 0.05;
+  scenario.faults.scan_drop_probability = 0.3;
+  scenario.faults.spurious_reading_probability = 0.02;
+  scenario.faults.localisation_drift_m_per_sqrt_s = 0.02;
+  scenario.radio.latency_s = 0.2;
+  scenario.radio.loss_probability = 0.5;
   const RunResult r = run_scenario(scenario);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
 }

@@ -45,6 +45,7 @@ formation::RobotState localise(const DiffDriveRobot& robot, double stamp_s, cons
   state.linear_velocity_mps = robot.velocity().linear_mps;
   state.angular_velocity_radps = robot.velocity().angular_radps;
   state.stamp_s = stamp_s;
+  state.position_sigma_m = model.position_sigma_m;
   return state;
 }
 

@@ -5,7 +5,8 @@
 namespace harness {
 
 FaultInjector::FaultInjector(const FaultModel& model, std::size_t robot_count, std::mt19937_64 generator)
-    : model_(model), generator_(std::move(generator)), drift_m_(robot_count, Eigen::Vector2d::Zero()) {}
+    : model_(model), generator_(std::move(generator)), drift_m_(robot_count, Eigen::Vector2d::Zero()),
+      drift_variance_m2_(robot_count, 0.0) {}
 
 bool FaultInjector::drop_scan() { return uniform_(generator_) < model_.scan_drop_probability; }
 
@@ -20,7 +21,11 @@ void FaultInjector::drift(formation::RobotIndex robot, double dt_s, formation::R
   const double step = model_.localisation_drift_m_per_sqrt_s * std::sqrt(dt_s);
   const double dx = normal_(generator_), dy = normal_(generator_);
   drift_m_[robot] += step * Eigen::Vector2d(dx, dy);
+  drift_variance_m2_[robot] += step * step;
   estimate->T_world_robot.translation_m += drift_m_[robot];
+  // The localiser knows how uncertain it has become: its noise and the drift so far.
+  estimate->position_sigma_m =
+      std::sqrt(estimate->position_sigma_m * estimate->position_sigma_m + drift_variance_m2_[robot]);
 }
 
 }  // namespace harness

@@ -273,6 +273,34 @@ formation:
   EXPECT_GT(fastest, 0.5 * bound);
 }
 
+// The still teammate 1.2 m ahead, with both estimates uncertain: own 0.03 m, teammate's
+// 0.04 m (one sigma per axis), 0.05 m for the two together. The zone widens by three
+// of those (teammate_position_sigmas) on every side, 0.15 m nearer.
+TEST(BrakingLimit, ATeammatesZoneWidensWithTheTwoEstimatesUncertainty) {
+  FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [leader, left, right]
+  leader: leader
+  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
+  links: [{robots: [leader, left]}, {robots: [leader, right]}]
+)", "triangle_without_rear_link.yaml");
+  const double still_free_m = 1.2 - (0.255 + 0.15) - 0.255;
+  for (const double sigmas : {3.0, 0.0}) {
+    config.controller.teammate_position_sigmas = sigmas;
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
+    team[2]->position_sigma_m = 0.03;
+    team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
+    team[1]->position_sigma_m = 0.04;
+    FormationController controller(config, 2);
+    ControlOutput out;
+    const LaserScan scan = empty_scan(1.0);
+    controller.step(input_for(2, team, &scan, 1.0), &out);
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, still_free_m - sigmas * 0.05, 1e-9) << sigmas << " sigmas";
+  }
+}
+
 // A teammate 0.75 m to the left, level with the robot: its widened footprint (0.40 m half
 // width) comes within the robot's corners' circle (0.357 m), so a strong pull to the left
 // turns the robot only as fast as stops it before a corner swings into it.
@@ -410,6 +438,9 @@ TEST(FormationControllerSafety, TeammateFromTheFutureCountsAsStale) {
 TEST(FormationControllerSafety, NonFiniteTeammateCountsAsStale) {
   expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kTeammateStale, [](ControlInput* in) {
     in->team[0]->T_world_robot.translation_m.x() = std::numeric_limits<double>::quiet_NaN();
+  });
+  expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kTeammateStale, [](ControlInput* in) {
+    in->team[0]->position_sigma_m = std::numeric_limits<double>::infinity();
   });
 }
 

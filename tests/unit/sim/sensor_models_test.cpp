@@ -174,6 +174,7 @@ TEST(Localisation, NoiseHasItsDeviations) {
     sum_sq_x += std::pow(s.T_world_robot.translation_m.x() - 1.0, 2);
     sum_sq_theta += std::pow(s.T_world_robot.heading_rad - 0.5, 2);
     EXPECT_EQ(s.stamp_s, 0.1 * k);
+    EXPECT_EQ(s.position_sigma_m, model.position_sigma_m);  // the localiser reports its noise
   }
   EXPECT_NEAR(std::sqrt(sum_sq_x / n), model.position_sigma_m, 0.1 * model.position_sigma_m);
   EXPECT_NEAR(std::sqrt(sum_sq_theta / n), model.heading_sigma_rad, 0.1 * model.heading_sigma_rad);

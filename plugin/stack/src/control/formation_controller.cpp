@@ -263,12 +263,16 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // fresh teammates, which a forward laser does not see beside the robot.
     obstacles_.points_robot_m = diag.scan.kept.points_robot_m;
     const Footprint footprint{options.footprint_length_m, options.footprint_width_m};
-    // A teammate moves too: its footprint is widened by the stop margin on every side.
-    const Footprint teammate_zone{footprint.length_m + 2.0 * options.stop_margin_m,
-                                  footprint.width_m + 2.0 * options.stop_margin_m};
+    // A teammate moves too: its footprint is widened by the stop margin on every side, and
+    // it is where the two estimates say only to within their errors.
     for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
       if (k == self_ || !is_fresh(input.team[k], input.now_s)) continue;
-      const Pose2& T_world_teammate = input.team[k]->T_world_robot;
+      const RobotState& mate = *input.team[k];
+      const double widening_m =
+          options.stop_margin_m + options.teammate_position_sigmas * std::hypot(input.own.position_sigma_m,
+                                                                                mate.position_sigma_m);
+      const Footprint teammate_zone{footprint.length_m + 2.0 * widening_m, footprint.width_m + 2.0 * widening_m};
+      const Pose2& T_world_teammate = mate.T_world_robot;
       const Pose2 T_robot_teammate{T_world_robot.inverse_transform_point(T_world_teammate.translation_m),
                                    T_world_teammate.heading_rad - T_world_robot.heading_rad};
       append_footprint_outline(T_robot_teammate, teammate_zone, &obstacles_.points_robot_m);

@@ -60,7 +60,7 @@ class DiffDriveRobot {
 };
 
 /// The robot's own estimate of its state at `stamp_s`, with localisation noise drawn from
-/// `generator`.
+/// `generator`; it reports the model's position deviation as its position_sigma_m.
 formation::RobotState localise(const DiffDriveRobot& robot, double stamp_s, const LocalisationModel& model,
                                std::mt19937_64* generator);
 

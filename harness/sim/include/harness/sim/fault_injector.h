@@ -21,7 +21,7 @@ class FaultInjector {
   /// Replaces readings of `scan` by spurious short ones, each with the model's probability.
   void add_spurious_readings(formation::LaserScan* scan);
   /// Moves each robot's drift offset on by `dt_s` [s] of random walk and adds it to
-  /// `estimate` of robot `robot`.
+  /// `estimate` of robot `robot`, whose position_sigma_m grows by the walk's deviation.
   void drift(formation::RobotIndex robot, double dt_s, formation::RobotState* estimate);
 
  private:
@@ -30,6 +30,7 @@ class FaultInjector {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::vector<Eigen::Vector2d> drift_m_;
+  std::vector<double> drift_variance_m2_;  // of each axis of drift_m_ [m^2]
 };
 
 }  // namespace harness

@@ -22,6 +22,9 @@ struct RobotState {
   double angular_velocity_radps = 0.0;
   /// Time at which the state was measured, on the formation's common clock [s].
   double stamp_s = 0.0;
+  /// One standard deviation of the position estimate's error along each world axis [m],
+  /// as the robot's localiser reports it; 0 when it reports none.
+  double position_sigma_m = 0.0;
 
   /// Velocity of the robot's centre in world [m/s]; a differential drive has no lateral
   /// velocity, so it is the forward speed along the heading.
@@ -29,7 +32,7 @@ struct RobotState {
 
   bool is_finite() const {
     return T_world_robot.is_finite() && std::isfinite(linear_velocity_mps) &&
-           std::isfinite(angular_velocity_radps) && std::isfinite(stamp_s);
+           std::isfinite(angular_velocity_radps) && std::isfinite(stamp_s) && std::isfinite(position_sigma_m);
   }
 };
 

@@ -44,20 +44,27 @@ struct ControllerOptions {
   /// follower braking at a corridor's exit turned into the wall). Returns are the scan's
   /// and, from the radio, points round every fresh teammate's footprint widened by
   /// `stop_margin_m` (teammates move, and a forward laser does not see one beside the
-  /// robot). The yaw rate is held likewise, at the angular acceleration limit, to what
-  /// stops a turn in place 3 degrees before a corner meets one of those points
-  /// (free_turn_angle_rad). The structure's forces alone let a follower pulled by its
-  /// leader ram a teammate that had stopped in a narrow passage; with the straight strip
-  /// alone, a robot turning towards a wall closed on it faster than it could brake;
-  /// without T, a 300 ms cycle covered 0.12 m unbraked at 0.4 m/s; without the teammates,
-  /// five robots in the narrow passage collided in 37 of 100 seeds, followers side by side
-  /// turning into each other.
+  /// robot) and by `teammate_position_sigmas` of the two estimates' error. The yaw rate is
+  /// held likewise, at the angular acceleration limit, to what stops a turn in place 3
+  /// degrees before a corner meets one of those points (free_turn_angle_rad). The
+  /// structure's forces alone let a follower pulled by its leader ram a teammate that had
+  /// stopped in a narrow passage; with the straight strip alone, a robot turning towards a
+  /// wall closed on it faster than it could brake; without T, a 300 ms cycle covered 0.12
+  /// m unbraked at 0.4 m/s; without the teammates, five robots in the narrow passage
+  /// collided in 37 of 100 seeds, followers side by side turning into each other.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;
   double footprint_width_m = 0.50;
   /// Free distance kept in front of the footprint when stopped [m], >= 0.
   double stop_margin_m = 0.15;
+  /// How many standard deviations of the error between this robot's position estimate and
+  /// a teammate's widen that teammate's zone in the braking limit, on top of
+  /// `stop_margin_m`, >= 0: k sqrt(s_own^2 + s_teammate^2), from the states'
+  /// position_sigma_m (0 where a localiser reports none, as through Player's position2d).
+  /// With estimates drifting 0.02 m/sqrt(s), robots turning in place swung a corner into a
+  /// teammate outside their laser's view that the radio put 0.4 m farther off.
+  double teammate_position_sigmas = 3.0;
 
   /// Giving way, a second safety layer beyond the paper: a follower holds its forward speed
   /// to `give_way_speed_mps` while a follower listed before it in the formation is beside
