@@ -273,6 +273,35 @@ formation:
   EXPECT_GT(fastest, 0.5 * bound);
 }
 
+// The same teammate 1.2 m ahead, now driving at 0.4 m/s and heard 0.3 s ago. Coming
+// towards the robot, its zone reaches out over the way it goes before it can have stopped:
+// 0.4 m/s for the report's age and a control period, then braking at 0.5 m/s^2,
+// 0.4 (0.3 + 0.1) + 0.4^2 / (2 0.5) = 0.32 m. Driving away, it takes nothing more.
+TEST(BrakingLimit, AnApproachingTeammatesZoneReachesOverTheWayItGoesBeforeItCanStop) {
+  const FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [leader, left, right]
+  leader: leader
+  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
+  links: [{robots: [leader, left]}, {robots: [leader, right]}]
+)", "triangle_without_rear_link.yaml");
+  const double still_free_m = 1.2 - (0.255 + 0.15) - 0.255;
+  for (const double heading_rad : {M_PI, 0.0}) {
+    auto team = team_at_rest(config, Pose2{}, 1.3);
+    team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
+    team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), heading_rad};
+    team[1]->linear_velocity_mps = 0.4;
+    team[1]->stamp_s = 1.0;
+    FormationController controller(config, 2);
+    ControlOutput out;
+    const LaserScan scan = empty_scan(1.3);
+    controller.step(input_for(2, team, &scan, 1.3), &out);
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    const double expected_m = heading_rad == 0.0 ? still_free_m : still_free_m - 0.32;
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, expected_m, 1e-9) << "heading " << heading_rad;
+  }
+}
+
 // The still teammate 1.2 m ahead, with both estimates uncertain: own 0.03 m, teammate's
 // 0.04 m (one sigma per axis), 0.05 m for the two together. The zone widens by three
 // of those (teammate_position_sigmas) on every side, 0.15 m nearer.

@@ -263,19 +263,28 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // fresh teammates, which a forward laser does not see beside the robot.
     obstacles_.points_robot_m = diag.scan.kept.points_robot_m;
     const Footprint footprint{options.footprint_length_m, options.footprint_width_m};
-    // A teammate moves too: its footprint is widened by the stop margin on every side, and
-    // it is where the two estimates say only to within their errors.
+    // A teammate moves: its footprint is widened by the stop margin on every side and
+    // stretched along its heading over the way it goes before it can have stopped: on at
+    // its reported speed since the report and for a control period, then braking. Without
+    // it, two robots closing head-on each braked as for a still obstacle while their gap
+    // shrank at the sum of their speeds (harsh levels, 200 ms radio, seed 193).
     for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
       if (k == self_ || !is_fresh(input.team[k], input.now_s)) continue;
       const RobotState& mate = *input.team[k];
+      const double speed_mps = mate.linear_velocity_mps;
+      const double travel_m = speed_mps * (std::max(0.0, input.now_s - mate.stamp_s) + period_s) +
+                              speed_mps * std::abs(speed_mps) / (2.0 * a);
+      // And it is where the two estimates say only to within their errors.
       const double widening_m =
           options.stop_margin_m + options.teammate_position_sigmas * std::hypot(input.own.position_sigma_m,
                                                                                 mate.position_sigma_m);
-      const Footprint teammate_zone{footprint.length_m + 2.0 * widening_m, footprint.width_m + 2.0 * widening_m};
+      const Footprint teammate_zone{footprint.length_m + 2.0 * widening_m + std::abs(travel_m),
+                                    footprint.width_m + 2.0 * widening_m};
       const Pose2& T_world_teammate = mate.T_world_robot;
-      const Pose2 T_robot_teammate{T_world_robot.inverse_transform_point(T_world_teammate.translation_m),
-                                   T_world_teammate.heading_rad - T_world_robot.heading_rad};
-      append_footprint_outline(T_robot_teammate, teammate_zone, &obstacles_.points_robot_m);
+      const Pose2 T_world_zone{T_world_teammate.transform_point({0.5 * travel_m, 0.0}), T_world_teammate.heading_rad};
+      const Pose2 T_robot_zone{T_world_robot.inverse_transform_point(T_world_zone.translation_m),
+                               T_world_zone.heading_rad - T_world_robot.heading_rad};
+      append_footprint_outline(T_robot_zone, teammate_zone, &obstacles_.points_robot_m);
     }
     // Turning in place swings the corners round: the yaw rate towards a point within
     // their reach is held to what stops short of it, as the forward speed is.
@@ -284,12 +293,12 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
     caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, period_s);
     caps.max_right_radps = stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, period_s);
-    const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
-    diag.free_distance_ahead_m =
-        free_distance_ahead_m(obstacles_, {curvature_of(motion_.state()), curvature_of(next)}, options);
     const auto speed_within = [&](double free_m) {
       return stopping_speed(std::max(0.0, free_m - options.stop_margin_m), a, period_s);
     };
+    const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
+    diag.free_distance_ahead_m =
+        free_distance_ahead_m(obstacles_, {curvature_of(motion_.state()), curvature_of(next)}, options);
     caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
     // A cap that slows the robot while its turn rate stays tightens its arc: the arc of the
     // slowed command is followed as well (three corridors, seed 802: braking towards a

@@ -43,15 +43,18 @@ struct ControllerOptions {
   /// command, the arc of the slowed one (its turn rate stays, so its arc is tighter: a
   /// follower braking at a corridor's exit turned into the wall). Returns are the scan's
   /// and, from the radio, points round every fresh teammate's footprint widened by
-  /// `stop_margin_m` (teammates move, and a forward laser does not see one beside the
-  /// robot) and by `teammate_position_sigmas` of the two estimates' error. The yaw rate is
-  /// held likewise, at the angular acceleration limit, to what stops a turn in place 3
-  /// degrees before a corner meets one of those points (free_turn_angle_rad). The
-  /// structure's forces alone let a follower pulled by its leader ram a teammate that had
-  /// stopped in a narrow passage; with the straight strip alone, a robot turning towards a
-  /// wall closed on it faster than it could brake; without T, a 300 ms cycle covered 0.12
-  /// m unbraked at 0.4 m/s; without the teammates, five robots in the narrow passage
-  /// collided in 37 of 100 seeds, followers side by side turning into each other.
+  /// `stop_margin_m` (a forward laser does not see a teammate beside the robot) and by
+  /// `teammate_position_sigmas` of the two estimates' error, and stretched along the
+  /// teammate's heading over the way it goes before it can have stopped: on at its
+  /// reported speed for the report's age and a control period, then braking at a (two
+  /// followers closing head-on each braked for a still obstacle). The yaw rate is held
+  /// likewise, at the angular acceleration limit, to what stops a turn in place 3 degrees
+  /// before a corner meets one of those points (free_turn_angle_rad). The structure's
+  /// forces alone let a follower pulled by its leader ram a teammate that had stopped in a
+  /// narrow passage; with the straight strip alone, a robot turning towards a wall closed
+  /// on it faster than it could brake; without T, a 300 ms cycle covered 0.12 m unbraked
+  /// at 0.4 m/s; without the teammates, five robots in the narrow passage collided in 37
+  /// of 100 seeds, followers side by side turning into each other.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;
