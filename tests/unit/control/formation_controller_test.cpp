@@ -330,6 +330,46 @@ formation:
   }
 }
 
+// A follower at full speed straight ahead. Its leader then moves to pull it to the right
+// front, where the radio puts a teammate whose zone's edge is 0.02 m off the follower's
+// right side, from 0.24 m ahead of its front on. Any arc to the right meets that zone
+// sooner than the follower could stop from the speed it can brake to in one cycle, while
+// straight on it can go, so it holds its straight arc. With the teammate away,
+// the same pull turns it right.
+TEST(BrakingLimit, ARobotHoldsItsArcRatherThanTurnOntoOneItCannotStopOn) {
+  // No link between the followers: only the leader pulls.
+  const FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [leader, left, right]
+  leader: leader
+  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
+  links: [{robots: [leader, left]}, {robots: [leader, right]}]
+)", "triangle_without_rear_link.yaml");
+  const LaserScan scan = empty_scan(1.0);
+  for (const bool teammate_in_the_way : {true, false}) {
+    FormationController controller(config, 2);
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
+    const std::vector<ControlOutput> speeding = run_cycles(&controller, 2, team, scan, 1.0, 20);
+    const double speed_mps = speeding.back().command.linear_mps;
+    ASSERT_NEAR(speed_mps, config.motion_limits.max_forward_mps, 1e-9);
+    ASSERT_GE(speeding.back().command.angular_radps, 0.0);  // straight, or slightly left
+    ASSERT_LT(speeding.back().command.angular_radps, 0.1);
+    team[0]->T_world_robot.translation_m += Eigen::Vector2d(0.0, -1.5);
+    if (teammate_in_the_way) {
+      // Zone: centre 0.9 m ahead and 0.67 m right; 0.81 m long, 0.80 m wide.
+      team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(0.9, -0.67), 0.0};
+    }
+    const ControlOutput out = run_cycles(&controller, 2, team, scan, 3.0, 1).back();
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    if (teammate_in_the_way) {
+      EXPECT_GE(out.command.angular_radps, 0.0);
+    } else {
+      EXPECT_LT(out.command.angular_radps, -0.1);
+    }
+  }
+}
+
 // A teammate 0.75 m to the left, level with the robot: its widened footprint (0.40 m half
 // width) comes within the robot's corners' circle (0.357 m), so a strong pull to the left
 // turns the robot only as fast as stops it before a corner swings into it.

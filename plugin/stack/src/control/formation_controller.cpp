@@ -296,9 +296,30 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     const auto speed_within = [&](double free_m) {
       return stopping_speed(std::max(0.0, free_m - options.stop_margin_m), a, period_s);
     };
-    const VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
-    diag.free_distance_ahead_m =
-        free_distance_ahead_m(obstacles_, {curvature_of(motion_.state()), curvature_of(next)}, options);
+    VelocityCommand next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
+    // A robot turns onto a new arc only if it can still stop on it: braking as hard as it
+    // may, it is no slower than v - a dt next cycle. When the new arc is shorter than that
+    // needs and the arc it is on is longer, it holds its arc: the yaw rate towards the new
+    // one is capped to the present curvature at that speed (harsh levels, seeds 85 and
+    // 211: a follower at 0.6 m/s turned towards a teammate its laser showed 0.7 m away,
+    // and the new arc met it 0.2 m on).
+    const double state_per_m = curvature_of(motion_.state());
+    const double reachable_mps = std::max(0.0, motion_.state().linear_mps - a * dt_s);
+    if (curvature_of(next) != state_per_m && reachable_mps > 0.0) {
+      const double next_free_m =
+          free_arc_length_m(obstacles_.points_robot_m, curvature_of(next), footprint, kBrakingHorizon_m, kArcStep_m);
+      if (speed_within(next_free_m) < reachable_mps &&
+          free_arc_length_m(obstacles_.points_robot_m, state_per_m, footprint, kBrakingHorizon_m, kArcStep_m) >
+              next_free_m) {
+        if (curvature_of(next) < state_per_m) {
+          caps.max_right_radps = std::min(caps.max_right_radps, std::max(0.0, -state_per_m) * reachable_mps);
+        } else {
+          caps.max_left_radps = std::min(caps.max_left_radps, std::max(0.0, state_per_m) * reachable_mps);
+        }
+        next = motion_.preview(diag.total_robot_N, dt_s, caps).state;
+      }
+    }
+    diag.free_distance_ahead_m = free_distance_ahead_m(obstacles_, {state_per_m, curvature_of(next)}, options);
     caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
     // A cap that slows the robot while its turn rate stays tightens its arc: the arc of the
     // slowed command is followed as well (three corridors, seed 802: braking towards a
