@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <limits>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -302,9 +303,10 @@ formation:
   }
 }
 
-// The still teammate 1.2 m ahead, with both estimates uncertain: own 0.03 m, teammate's
-// 0.04 m (one sigma per axis), 0.05 m for the two together. The zone widens by three
-// of those (teammate_position_sigmas) on every side, 0.15 m nearer.
+// The still teammate 1.2 m ahead, with both estimates uncertain: own 0.06 m, teammate's
+// 0.08 m (one sigma per axis), 0.10 m for the two together. The zone's margin is three
+// of those (teammate_position_sigmas), 0.30 m, where the stop margin alone was 0.15 m;
+// two sigmas (0.20 m) and one (0.10 m, less than the stop margin) give 0.20 and 0.15.
 TEST(BrakingLimit, ATeammatesZoneWidensWithTheTwoEstimatesUncertainty) {
   FormationConfig config = parse_formation_config(R"(
 formation:
@@ -313,20 +315,19 @@ formation:
   shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
   links: [{robots: [leader, left]}, {robots: [leader, right]}]
 )", "triangle_without_rear_link.yaml");
-  const double still_free_m = 1.2 - (0.255 + 0.15) - 0.255;
-  for (const double sigmas : {3.0, 0.0}) {
+  for (const auto& [sigmas, margin_m] : {std::pair{3.0, 0.30}, std::pair{2.0, 0.20}, std::pair{1.0, 0.15}}) {
     config.controller.teammate_position_sigmas = sigmas;
     auto team = team_at_rest(config, Pose2{}, 1.0);
     team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
-    team[2]->position_sigma_m = 0.03;
+    team[2]->position_sigma_m = 0.06;
     team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
-    team[1]->position_sigma_m = 0.04;
+    team[1]->position_sigma_m = 0.08;
     FormationController controller(config, 2);
     ControlOutput out;
     const LaserScan scan = empty_scan(1.0);
     controller.step(input_for(2, team, &scan, 1.0), &out);
     ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
-    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, still_free_m - sigmas * 0.05, 1e-9) << sigmas << " sigmas";
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 1.2 - (0.255 + margin_m) - 0.255, 1e-9) << sigmas << " sigmas";
   }
 }
 

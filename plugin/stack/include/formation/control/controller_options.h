@@ -43,10 +43,10 @@ struct ControllerOptions {
   /// command, the arc of the slowed one (its turn rate stays, so its arc is tighter: a
   /// follower braking at a corridor's exit turned into the wall). Returns are the scan's
   /// and, from the radio, points round every fresh teammate's footprint widened by
-  /// `stop_margin_m` (a forward laser does not see a teammate beside the robot) and by
-  /// `teammate_position_sigmas` of the two estimates' error, and stretched along the
-  /// teammate's heading over the way it goes before it can have stopped: on at its
-  /// reported speed for the report's age and a control period, then braking at a (two
+  /// `stop_margin_m` (a forward laser does not see a teammate beside the robot), or by
+  /// `teammate_position_sigmas` of the two estimates' error when larger, and stretched
+  /// along the teammate's heading over the way it goes before it can have stopped: on at
+  /// its reported speed for the report's age and a control period, then braking at a (two
   /// followers closing head-on each braked for a still obstacle). The yaw rate is held
   /// likewise, at the angular acceleration limit, to what stops a turn in place 3 degrees
   /// before a corner meets one of those points (free_turn_angle_rad). And a robot faster
@@ -66,8 +66,8 @@ struct ControllerOptions {
   /// Free distance kept in front of the footprint when stopped [m], >= 0.
   double stop_margin_m = 0.15;
   /// How many standard deviations of the error between this robot's position estimate and
-  /// a teammate's widen that teammate's zone in the braking limit, on top of
-  /// `stop_margin_m`, >= 0: k sqrt(s_own^2 + s_teammate^2), from the states'
+  /// a teammate's widen that teammate's zone in the braking limit, >= 0: the zone's margin
+  /// is the larger of `stop_margin_m` and k sqrt(s_own^2 + s_teammate^2), from the states'
   /// position_sigma_m (0 where a localiser reports none, as through Player's position2d).
   /// With estimates drifting 0.02 m/sqrt(s), robots turning in place swung a corner into a
   /// teammate outside their laser's view that the radio put 0.4 m farther off.
