@@ -18,6 +18,18 @@ FormationConfig triangle_config() {
   return load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
 }
 
+// The triangle without the link between the followers, which would push them apart: only
+// the leader pulls.
+FormationConfig triangle_without_rear_link() {
+  return parse_formation_config(R"(
+formation:
+  robots: [leader, left, right]
+  leader: leader
+  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
+  links: [{robots: [leader, left]}, {robots: [leader, right]}]
+)", "triangle_without_rear_link.yaml");
+}
+
 // The team at its rest shape around a leader at T_world_leader, all stamped `now_s`.
 std::vector<std::optional<RobotState>> team_at_rest(const FormationConfig& config,
                                                     const Pose2& T_world_leader, double now_s) {
@@ -246,14 +258,7 @@ TEST(GiveWay, BesideIsMeasuredAlongTheLeadersHeading) {
 // its footprint, widened by the stop margin (0.15 m) on every side, is in the way, so the
 // follower pulled forward drives no faster than stops it short of that.
 TEST(BrakingLimit, ATeammatesFootprintFromTheRadioIsInTheWay) {
-  // The triangle without the link between the followers, which would push them apart.
-  const FormationConfig config = parse_formation_config(R"(
-formation:
-  robots: [leader, left, right]
-  leader: leader
-  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
-  links: [{robots: [leader, left]}, {robots: [leader, right]}]
-)", "triangle_without_rear_link.yaml");
+  const FormationConfig config = triangle_without_rear_link();
   auto team = team_at_rest(config, Pose2{}, 1.0);
   team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);  // far behind: pulled
   team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
@@ -279,13 +284,7 @@ formation:
 // 0.4 m/s for the report's age and a control period, then braking at 0.5 m/s^2,
 // 0.4 (0.3 + 0.1) + 0.4^2 / (2 0.5) = 0.32 m. Driving away, it takes nothing more.
 TEST(BrakingLimit, AnApproachingTeammatesZoneReachesOverTheWayItGoesBeforeItCanStop) {
-  const FormationConfig config = parse_formation_config(R"(
-formation:
-  robots: [leader, left, right]
-  leader: leader
-  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
-  links: [{robots: [leader, left]}, {robots: [leader, right]}]
-)", "triangle_without_rear_link.yaml");
+  const FormationConfig config = triangle_without_rear_link();
   const double still_free_m = 1.2 - (0.255 + 0.15) - 0.255;
   for (const double heading_rad : {M_PI, 0.0}) {
     auto team = team_at_rest(config, Pose2{}, 1.3);
@@ -308,13 +307,7 @@ formation:
 // of those (teammate_position_sigmas), 0.30 m, where the stop margin alone was 0.15 m;
 // two sigmas (0.20 m) and one (0.10 m, less than the stop margin) give 0.20 and 0.15.
 TEST(BrakingLimit, ATeammatesZoneWidensWithTheTwoEstimatesUncertainty) {
-  FormationConfig config = parse_formation_config(R"(
-formation:
-  robots: [leader, left, right]
-  leader: leader
-  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
-  links: [{robots: [leader, left]}, {robots: [leader, right]}]
-)", "triangle_without_rear_link.yaml");
+  FormationConfig config = triangle_without_rear_link();
   for (const auto& [sigmas, margin_m] : {std::pair{3.0, 0.30}, std::pair{2.0, 0.20}, std::pair{1.0, 0.15}}) {
     config.controller.teammate_position_sigmas = sigmas;
     auto team = team_at_rest(config, Pose2{}, 1.0);
@@ -338,14 +331,7 @@ formation:
 // straight on it can go, so it holds its straight arc. With the teammate away,
 // the same pull turns it right.
 TEST(BrakingLimit, ARobotHoldsItsArcRatherThanTurnOntoOneItCannotStopOn) {
-  // No link between the followers: only the leader pulls.
-  const FormationConfig config = parse_formation_config(R"(
-formation:
-  robots: [leader, left, right]
-  leader: leader
-  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
-  links: [{robots: [leader, left]}, {robots: [leader, right]}]
-)", "triangle_without_rear_link.yaml");
+  const FormationConfig config = triangle_without_rear_link();
   const LaserScan scan = empty_scan(1.0);
   for (const bool teammate_in_the_way : {true, false}) {
     FormationController controller(config, 2);
