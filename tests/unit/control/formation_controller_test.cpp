@@ -57,6 +57,16 @@ ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotSta
   return input;
 }
 
+// One cycle of a fresh controller of robot `self`, its laser showing nothing, at `now_s`.
+ControlOutput first_cycle_with_an_empty_scan(const FormationConfig& config, RobotIndex self,
+                                             const std::vector<std::optional<RobotState>>& team, double now_s) {
+  FormationController controller(config, self);
+  ControlOutput out;
+  const LaserScan scan = empty_scan(now_s);
+  controller.step(input_for(self, team, &scan, now_s), &out);
+  return out;
+}
+
 // Steps robot `self`'s controller once every 0.1 s for `cycles` cycles from `start_s`, with
 // `team` and `scan` stamped with each cycle's time; returns every cycle's output.
 std::vector<ControlOutput> run_cycles(FormationController* controller, RobotIndex self,
@@ -292,10 +302,7 @@ TEST(BrakingLimit, AnApproachingTeammatesZoneReachesOverTheWayItGoesBeforeItCanS
     team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), heading_rad};
     team[1]->linear_velocity_mps = 0.4;
     team[1]->stamp_s = 1.0;
-    FormationController controller(config, 2);
-    ControlOutput out;
-    const LaserScan scan = empty_scan(1.3);
-    controller.step(input_for(2, team, &scan, 1.3), &out);
+    const ControlOutput out = first_cycle_with_an_empty_scan(config, 2, team, 1.3);
     ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
     const double expected_m = heading_rad == 0.0 ? still_free_m : still_free_m - 0.32;
     EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, expected_m, 1e-9) << "heading " << heading_rad;
@@ -315,10 +322,7 @@ TEST(BrakingLimit, ATeammatesZoneWidensWithTheTwoEstimatesUncertainty) {
     team[2]->position_sigma_m = 0.06;
     team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
     team[1]->position_sigma_m = 0.08;
-    FormationController controller(config, 2);
-    ControlOutput out;
-    const LaserScan scan = empty_scan(1.0);
-    controller.step(input_for(2, team, &scan, 1.0), &out);
+    const ControlOutput out = first_cycle_with_an_empty_scan(config, 2, team, 1.0);
     ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
     EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 1.2 - (0.255 + margin_m) - 0.255, 1e-9) << sigmas << " sigmas";
   }
