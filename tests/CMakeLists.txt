@@ -34,7 +34,8 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(maps_test PRIVATE PkgConfig::STB)  # writes test images
   formation_test(control_test
     unit/control/formation_controller_test.cpp
-    unit/control/free_arc_test.cpp)
+    unit/control/free_arc_test.cpp
+    unit/control/recent_returns_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)
   formation_test(planning_test
     unit/planning/estar_planner_test.cpp

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formation/common/laser_scan.h"
+#include "formation/common/pose2.h"
+
+namespace formation {
+
+/// A short memory of the laser's returns, for the braking limit's view of what a forward
+/// laser no longer shows: a robot turning on the spot swings its rear corners through
+/// ground it saw a moment before and sees no more (the narrow passage, 300 ms cycle: a
+/// follower spinning at a funnel met a wall behind its laser's view).
+///
+/// Returns are kept in the world frame of the robot's own localisation, one per cell of a
+/// 2 cm world grid (the newest), for `memory_s` seconds and while within `radius_m` of the
+/// robot's centre. Relative to the robot they are as good as its localisation's motion
+/// over that time. Deterministic: the same calls give the same points in the same order.
+class RecentReturns {
+ public:
+  /// `memory_s` [s] >= 0 (0 remembers nothing), `radius_m` [m] > 0.
+  RecentReturns(double memory_s, double radius_m);
+
+  /// Appends to `points_robot_m` (robot frame at T_world_robot, m) every remembered return
+  /// younger than memory_s at `now_s` [s] and within radius_m whose bearing from the
+  /// sensor no reading of `scan` covers: outside its angular range, or on a beam whose
+  /// reading is invalid. Where `scan` has a valid reading the scan itself is the newer
+  /// word, so remembered returns there (a teammate or person since gone) are not used.
+  void append_unseen(const LaserScan& scan, const Pose2& T_world_robot, double now_s,
+                     std::vector<Eigen::Vector2d>* points_robot_m) const;
+
+  /// Remembers `returns_robot_m` (robot frame at T_world_robot, m) as seen at `scan_stamp_s`
+  /// [s] and forgets returns older than memory_s before `now_s` or farther than radius_m
+  /// from the robot. A scan whose stamp is not newer than the last one recorded is not
+  /// recorded again (a repeated scan would be placed by the robot's newer pose).
+  void record(const std::vector<Eigen::Vector2d>& returns_robot_m, const Pose2& T_world_robot, double scan_stamp_s,
+              double now_s);
+
+  /// How many returns are remembered.
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    std::int64_t cell;
+    Eigen::Vector2d point_world_m;
+    double stamp_s;
+  };
+
+  double memory_s_;
+  double radius_m_;
+  bool any_recorded_ = false;
+  double last_stamp_s_ = 0.0;
+  std::vector<Entry> entries_;  // sorted by cell, one per cell
+  std::vector<Entry> incoming_;  // record()'s storage, reused: the new scan's returns
+  std::vector<Entry> merged_;    // and the merge of those with entries_
+};
+
+}  // namespace formation

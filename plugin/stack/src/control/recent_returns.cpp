@@ -1,0 +1,85 @@
+#include "formation/control/recent_returns.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formation/common/angle.h"
+
+namespace formation {
+namespace {
+
+// Side of the world grid's cells that hold one remembered return each [m]: finer than the
+// turn check's reach changes by over a degree at a corner (0.36 m * 1 degree = 6 mm, the
+// 3-degree margin 19 mm), coarse enough that a robot standing still keeps a wall's points
+// once, not once per scan.
+constexpr double kCell_m = 0.02;
+
+// Whether a valid reading of `scan` lies along the bearing of `p_robot_m` (robot frame).
+bool covered_by(const LaserScan& scan, const Eigen::Vector2d& p_robot_m) {
+  const double increment = scan.angle_increment_rad;
+  if (!(std::abs(increment) > 0.0) || !std::isfinite(increment) || !std::isfinite(scan.start_angle_rad)) return false;
+  const Eigen::Vector2d p_sensor = scan.T_robot_sensor.inverse_transform_point(p_robot_m);
+  const double bearing = std::atan2(p_sensor.y(), p_sensor.x());
+  const double beams = std::round(wrap_angle(bearing - scan.start_angle_rad) / increment);
+  if (!(beams >= 0.0) || beams >= static_cast<double>(scan.ranges_m.size())) return false;
+  return scan.reading_kind(static_cast<std::size_t>(beams)) != ReadingKind::kInvalid;
+}
+
+}  // namespace
+
+RecentReturns::RecentReturns(double memory_s, double radius_m) : memory_s_(memory_s), radius_m_(radius_m) {}
+
+void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_world_robot, double now_s,
+                                  std::vector<Eigen::Vector2d>* points_robot_m) const {
+  for (const Entry& entry : entries_) {
+    if (now_s - entry.stamp_s > memory_s_) continue;
+    const Eigen::Vector2d p_robot = T_world_robot.inverse_transform_point(entry.point_world_m);
+    if (p_robot.norm() > radius_m_ || covered_by(scan, p_robot)) continue;
+    points_robot_m->push_back(p_robot);
+  }
+}
+
+void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, const Pose2& T_world_robot,
+                           double scan_stamp_s, double now_s) {
+  if (!(memory_s_ > 0.0)) return;
+  incoming_.clear();
+  if (!any_recorded_ || scan_stamp_s > last_stamp_s_) {
+    any_recorded_ = true;
+    last_stamp_s_ = scan_stamp_s;
+    for (const Eigen::Vector2d& p_robot : returns_robot_m) {
+      const Eigen::Vector2d p_world = T_world_robot.transform_point(p_robot);
+      // Cells are indexed in 32 bits a side: 2 cm cells reach 40 000 km from the origin.
+      const Eigen::Vector2d cell = (p_world / kCell_m).array().floor();
+      if (!(cell.cwiseAbs().maxCoeff() < 2e9)) continue;
+      const std::int64_t key = (static_cast<std::int64_t>(cell.x()) << 32) |
+                               static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.y()));
+      incoming_.push_back(Entry{key, p_world, scan_stamp_s});
+    }
+    // One per cell: of this scan's returns in a cell the last in beam order.
+    std::stable_sort(incoming_.begin(), incoming_.end(), [](const Entry& a, const Entry& b) { return a.cell < b.cell; });
+    const auto same_cell = [](const Entry& a, const Entry& b) { return a.cell == b.cell; };
+    std::reverse(incoming_.begin(), incoming_.end());
+    incoming_.erase(std::unique(incoming_.begin(), incoming_.end(), same_cell), incoming_.end());
+    std::reverse(incoming_.begin(), incoming_.end());
+  }
+  // Merge with what is remembered, this scan's return winning a shared cell, and forget
+  // what is too old or too far.
+  const auto keep = [&](const Entry& entry) {
+    return now_s - entry.stamp_s <= memory_s_ && (entry.point_world_m - T_world_robot.translation_m).norm() <= radius_m_;
+  };
+  merged_.clear();
+  std::size_t i = 0, j = 0;
+  while (i < entries_.size() || j < incoming_.size()) {
+    const Entry* next;
+    if (j == incoming_.size() || (i < entries_.size() && entries_[i].cell < incoming_[j].cell)) {
+      next = &entries_[i++];
+    } else {
+      if (i < entries_.size() && entries_[i].cell == incoming_[j].cell) ++i;
+      next = &incoming_[j++];
+    }
+    if (keep(*next)) merged_.push_back(*next);
+  }
+  entries_.swap(merged_);
+}
+
+}  // namespace formation
