@@ -71,6 +71,7 @@ controller:
   footprint_width_m: 0.50
   stop_margin_m: 0.15
   teammate_position_sigmas: 3.0  # a teammate's zone's margin: at least this many sigma of the two estimates' error
+  return_memory_s: 3.0     # returns out of the laser's view count for this long
   give_way: true           # a follower slows while an earlier-listed follower is beside it
   give_way_ahead_m: 0.8
   give_way_behind_m: 0.6

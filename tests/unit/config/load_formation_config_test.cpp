@@ -67,7 +67,8 @@ TEST(LoadFormationConfig, ValuesAreReadInTheirUnitsAndAnglesConvertedFromDegrees
 gains: {spring_stiffness_N_per_m: 12.5}
 environment: {corridor_angle_threshold_deg: 30}
 motion_limits: {max_angular_deg_per_s: 90}
-controller: {stale_teammate_policy: drop_links, control_period_s: 0.3, teammate_position_sigmas: 2}
+controller: {stale_teammate_policy: drop_links, control_period_s: 0.3, teammate_position_sigmas: 2,
+             return_memory_s: 1.5}
 scan: {outlier_filter: {kind: statistical, mean_k: 5}}
 )"), "team.yaml");
   EXPECT_EQ(config.gains.spring_stiffness_N_per_m, 12.5);
@@ -76,6 +77,7 @@ scan: {outlier_filter: {kind: statistical, mean_k: 5}}
   EXPECT_EQ(config.controller.stale_teammate_policy, StaleTeammatePolicy::kDropLinks);
   EXPECT_EQ(config.controller.control_period_s, 0.3);
   EXPECT_EQ(config.controller.teammate_position_sigmas, 2.0);
+  EXPECT_EQ(config.controller.return_memory_s, 1.5);
   EXPECT_EQ(config.scan.outlier_filter.kind, OutlierFilterKind::kStatistical);
   EXPECT_EQ(config.scan.outlier_filter.mean_k, 5);
 }
@@ -146,6 +148,8 @@ TEST(LoadFormationConfigRejects, OutOfRangeValues) {
   expect_rejected(with("gains: {spring_stiffness_N_per_m: .nan}\n"), {"finite number"});
   expect_rejected(with("controller: {teammate_position_sigmas: -1}\n"),
                   {"controller.teammate_position_sigmas", "must be >= 0", "-1"});
+  expect_rejected(with("controller: {return_memory_s: -2}\n"),
+                  {"controller.return_memory_s", "must be >= 0", "-2"});
 }
 
 TEST(LoadFormationConfig, PlannerOptionsAreRead) {

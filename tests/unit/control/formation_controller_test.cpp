@@ -387,6 +387,39 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
   EXPECT_LT(turned, out.diagnostics.free_turn_left_rad + 1e-9);
 }
 
+// A wall 2 cm beside the robot's left front, seen, then out of the laser's view once the
+// robot has turned a quarter to the right: behind the sensor's line, within reach of the
+// rear left corner. Remembered, it holds a turn back to the left to a few degrees (the
+// corner meets its nearest seen point, robot frame (-0.27, 0.16), after 4.7 degrees);
+// forgotten (no memory), the robot would swing round freely.
+TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) {
+  harness::LaserSpec laser;
+  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  const auto free_turn_left_after_turning_away = [&](double memory_s) {
+    FormationConfig config = triangle_config();
+    config.controller.return_memory_s = memory_s;
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    const Eigen::Vector2d p = team[2]->T_world_robot.translation_m;
+    const harness::SegmentWorld world({{{p.x() + 0.1, p.y() + 0.27}, {p.x() + 0.3, p.y() + 0.27}}});
+    FormationController controller(config, 2);
+    ControlOutput out;
+    const LaserScan before = world.scan(team[2]->T_world_robot, laser, 1.0);
+    controller.step(input_for(2, team, &before, 1.0), &out);
+    EXPECT_FALSE(out.diagnostics.scan.kept.points_robot_m.empty());
+    for (auto& state : team) state->stamp_s = 1.1;
+    team[2]->T_world_robot.heading_rad = -M_PI / 2.0;
+    const LaserScan after = world.scan(team[2]->T_world_robot, laser, 1.1);
+    controller.step(input_for(2, team, &after, 1.1), &out);
+    EXPECT_TRUE(out.diagnostics.scan.kept.points_robot_m.empty());  // the laser no longer sees it
+    EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    return out.diagnostics.free_turn_left_rad;
+  };
+  const double remembered_rad = free_turn_left_after_turning_away(3.0);
+  EXPECT_GT(remembered_rad, deg_to_rad(2.0));
+  EXPECT_LE(remembered_rad, deg_to_rad(4.7));
+  EXPECT_EQ(free_turn_left_after_turning_away(0.0), std::numeric_limits<double>::infinity());
+}
+
 // The leader brakes for what its own scan shows: pulled by its planner at 20 N towards a
 // wall 0.5 m ahead of its footprint, it never drives faster than stops it short of it.
 TEST(BrakingLimit, TheLeaderBrakesForItsOwnScanToo) {

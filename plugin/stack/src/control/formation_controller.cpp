@@ -8,6 +8,7 @@
 
 #include "formation/common/saturation.h"
 #include "formation/control/free_arc.h"
+#include "formation/control/recent_returns.h"
 
 namespace formation {
 namespace {
@@ -82,6 +83,7 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
       self_(self),
       scan_pipeline_(config.scan),
       motion_(config.motion_model, generator_limits(config)),
+      recent_returns_(config.controller.return_memory_s, kBrakingHorizon_m),
       endpoints_(config.formation.robot_count()),
       linked_(config.formation.robot_count(), false) {
   for (RobotIndex k = 0; k < config_.formation.robot_count(); ++k) {
@@ -268,6 +270,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // its reported speed since the report and for a control period, then braking. Without
     // it, two robots closing head-on each braked as for a still obstacle while their gap
     // shrank at the sum of their speeds (harsh levels, 200 ms radio, seed 193).
+    teammate_zones_.clear();
     for (RobotIndex k = 0; k < spec.robot_count(); ++k) {
       if (k == self_ || !is_fresh(input.team[k], input.now_s)) continue;
       const RobotState& mate = *input.team[k];
@@ -288,6 +291,22 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
       const Pose2 T_robot_zone{T_world_robot.inverse_transform_point(T_world_zone.translation_m),
                                T_world_zone.heading_rad - T_world_robot.heading_rad};
       append_footprint_outline(T_robot_zone, teammate_zone, &obstacles_.points_robot_m);
+      teammate_zones_.push_back({T_robot_zone, teammate_zone});
+    }
+    // Ground the scan no longer shows, beside and behind the robot, is taken from the
+    // returns of the last return_memory_s. A return on a teammate's zone is not
+    // remembered: the radio places the teammate, and where it was is not where it is.
+    if (input.scan != nullptr) {
+      recent_returns_.append_unseen(*input.scan, T_world_robot, input.now_s, &obstacles_.points_robot_m);
+      static_returns_robot_m_.clear();
+      for (const Eigen::Vector2d& p : diag.scan.kept.points_robot_m) {
+        const bool on_teammate = std::any_of(teammate_zones_.begin(), teammate_zones_.end(), [&](const TeammateZone& zone) {
+          const Eigen::Vector2d q = zone.T_robot_zone.inverse_transform_point(p);
+          return std::abs(q.x()) <= 0.5 * zone.footprint.length_m && std::abs(q.y()) <= 0.5 * zone.footprint.width_m;
+        });
+        if (!on_teammate) static_returns_robot_m_.push_back(p);
+      }
+      recent_returns_.record(static_returns_robot_m_, T_world_robot, input.scan->stamp_s, input.now_s);
     }
     // Turning in place swings the corners round: the yaw rate towards a point within
     // their reach is held to what stops short of it, as the forward speed is.

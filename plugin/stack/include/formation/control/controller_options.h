@@ -72,6 +72,13 @@ struct ControllerOptions {
   /// With estimates drifting 0.02 m/sqrt(s), robots turning in place swung a corner into a
   /// teammate outside their laser's view that the radio put 0.4 m farther off.
   double teammate_position_sigmas = 3.0;
+  /// How long the braking limit remembers the laser's returns [s], >= 0 (0: not at all).
+  /// Remembered returns within its 1.5 m reach that no valid reading of the current scan
+  /// covers, beside and behind a forward laser's view, count as returns (RecentReturns;
+  /// those on a teammate's zone are not remembered). Without them a follower turning on
+  /// the spot at a funnel swung its rear corner into a wall it had seen a moment before
+  /// (the narrow passage, 300 ms cycle).
+  double return_memory_s = 3.0;
 
   /// Giving way, a second safety layer beyond the paper: a follower holds its forward speed
   /// to `give_way_speed_mps` while a follower listed before it in the formation is beside

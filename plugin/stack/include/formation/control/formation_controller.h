@@ -9,6 +9,8 @@
 #include "formation/common/velocity_command.h"
 #include "formation/config/formation_config.h"
 #include "formation/control/control_diagnostics.h"
+#include "formation/control/free_arc.h"
+#include "formation/control/recent_returns.h"
 #include "formation/environment/scan_pipeline.h"
 #include "formation/motion/motion_generator.h"
 
@@ -84,8 +86,17 @@ class FormationController {
   FormationConfig config_;
   RobotIndex self_;
   ScanPipeline scan_pipeline_;
+  // A teammate's zone in the braking limit: the footprint at T_robot_zone (robot frame).
+  struct TeammateZone {
+    Pose2 T_robot_zone;
+    Footprint footprint;
+  };
+
   ScanPoints obstacles_;  // the braking limit's points, storage reused across cycles
+  std::vector<TeammateZone> teammate_zones_;             // this cycle's, storage reused
+  std::vector<Eigen::Vector2d> static_returns_robot_m_;  // the scan's returns off those zones
   MotionGenerator motion_;
+  RecentReturns recent_returns_;
   std::optional<double> last_cycle_s_;
   bool has_torsional_link_ = false;
   std::vector<std::optional<LinkEndpoint>> endpoints_;
