@@ -41,24 +41,25 @@ struct ControllerOptions {
   /// straight ahead, the arc of the motion generator's state (what the robot drives now),
   /// the arc of this cycle's command (what it turns to) and, when the limit slows that
   /// command, the arc of the slowed one (its turn rate stays, so its arc is tighter: a
-  /// follower braking at a corridor's exit turned into the wall). Returns are the scan's
-  /// and, from the radio, points round every fresh teammate's footprint widened by
-  /// `stop_margin_m` (a forward laser does not see a teammate beside the robot), or by
-  /// `teammate_position_sigmas` of the two estimates' error when larger, and stretched
-  /// along the teammate's heading over the way it goes before it can have stopped: on at
-  /// its reported speed for the report's age and a control period, then braking at a (two
-  /// followers closing head-on each braked for a still obstacle). The yaw rate is held
-  /// likewise, at the angular acceleration limit, to what stops a turn in place 3 degrees
-  /// before a corner meets one of those points (free_turn_angle_rad). And a robot faster
-  /// than a T does not turn onto a new arc it could not stop on from v - a T, the least
-  /// speed it can have next cycle, while the arc it is on is longer: it holds its
-  /// curvature (with 200 ms radio and drifting estimates, followers at 0.6 m/s turned
-  /// towards a teammate their laser showed 0.7 m away). The structure's forces alone let a
-  /// follower pulled by its leader ram a teammate that had stopped in a narrow passage;
-  /// with the straight strip alone, a robot turning towards a wall closed on it faster
-  /// than it could brake; without T, a 300 ms cycle covered 0.12 m unbraked at 0.4 m/s;
-  /// without the teammates, five robots in the narrow passage collided in 37 of 100 seeds,
-  /// followers side by side turning into each other.
+  /// follower braking at a corridor's exit turned into the wall). Returns are the scan's,
+  /// the remembered ones out of its view (`return_memory_s`) and, from the radio, points
+  /// round every fresh teammate's footprint widened by `stop_margin_m` (a forward laser
+  /// does not see a teammate beside the robot), or by `teammate_position_sigmas` of the
+  /// two estimates' error when larger, and stretched along the teammate's heading over the
+  /// way it goes before it can have stopped: on at its reported speed for the report's age
+  /// and a control period, then braking at a (two followers closing head-on each braked
+  /// for a still obstacle). The yaw rate is held likewise, at the angular acceleration
+  /// limit, to what stops a turn in place 3 degrees before a corner meets one of those
+  /// points (free_turn_angle_rad). And a robot faster than a T does not turn onto a new
+  /// arc it could not stop on from v - a T, the least speed it can have next cycle, while
+  /// the arc it is on is longer: it holds its curvature (with 200 ms radio and drifting
+  /// estimates, followers at 0.6 m/s turned towards a teammate their laser showed 0.7 m
+  /// away). The structure's forces alone let a follower pulled by its leader ram a
+  /// teammate that had stopped in a narrow passage; with the straight strip alone, a robot
+  /// turning towards a wall closed on it faster than it could brake; without T, a 300 ms
+  /// cycle covered 0.12 m unbraked at 0.4 m/s; without the teammates, five robots in the
+  /// narrow passage collided in 37 of 100 seeds, followers side by side turning into each
+  /// other.
   bool braking_limit = true;
   /// The footprint, centred on the robot's origin [m], > 0 (a Pioneer 3-AT's).
   double footprint_length_m = 0.51;
