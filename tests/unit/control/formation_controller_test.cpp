@@ -420,6 +420,34 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
   EXPECT_EQ(free_turn_left_after_turning_away(0.0), std::numeric_limits<double>::infinity());
 }
 
+// The same place, but what the laser saw there was a teammate, which the radio then puts
+// far away: returns on a teammate's zone are not remembered, so nothing holds the turn.
+TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
+  harness::LaserSpec laser;
+  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 1.0);
+  // The left follower's footprint (0.51 x 0.50) just beside the right one's left front,
+  // its right edge 0.27 m to the right one's left.
+  const Pose2& T_world_robot = team[2]->T_world_robot;
+  team[1]->T_world_robot = Pose2{T_world_robot.transform_point({0.455, 0.52}), 0.0};
+  const Eigen::Vector2d c = team[1]->T_world_robot.translation_m;
+  const harness::SegmentWorld teammate_body({{{c.x() - 0.255, c.y() - 0.25}, {c.x() + 0.255, c.y() - 0.25}},
+                                             {{c.x() - 0.255, c.y() - 0.25}, {c.x() - 0.255, c.y() + 0.25}}});
+  FormationController controller(config, 2);
+  ControlOutput out;
+  const LaserScan before = teammate_body.scan(T_world_robot, laser, 1.0);
+  controller.step(input_for(2, team, &before, 1.0), &out);
+  ASSERT_FALSE(out.diagnostics.scan.kept.points_robot_m.empty());
+  for (auto& state : team) state->stamp_s = 1.1;
+  team[1]->T_world_robot.translation_m += Eigen::Vector2d(0.0, 3.0);  // gone, by the radio
+  team[2]->T_world_robot.heading_rad = -M_PI / 2.0;
+  const LaserScan after = empty_scan(1.1);
+  controller.step(input_for(2, team, &after, 1.1), &out);
+  ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  EXPECT_EQ(out.diagnostics.free_turn_left_rad, std::numeric_limits<double>::infinity());
+}
+
 // The leader brakes for what its own scan shows: pulled by its planner at 20 N towards a
 // wall 0.5 m ahead of its footprint, it never drives faster than stops it short of it.
 TEST(BrakingLimit, TheLeaderBrakesForItsOwnScanToo) {
