@@ -8,10 +8,10 @@
 namespace formation {
 namespace {
 
-// Side of the world grid's cells that hold one remembered return each [m]: finer than the
-// turn check's reach changes by over a degree at a corner (0.36 m * 1 degree = 6 mm, the
-// 3-degree margin 19 mm), coarse enough that a robot standing still keeps a wall's points
-// once, not once per scan.
+// Side of the world grid's cells that hold one remembered return each [m]. A wall's kept
+// returns are then at most 2.8 cm apart, so the footprint meets one within 1.4 cm of where
+// it meets the wall: at the corners' 0.36 m radius 2.2 degrees of turn, inside the turn
+// check's 3-degree margin. And a robot standing still keeps a wall once, not once a scan.
 constexpr double kCell_m = 0.02;
 
 // Whether a valid reading of `scan` lies along the bearing of `p_robot_m` (robot frame).
@@ -51,8 +51,8 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
       // Cells are indexed in 32 bits a side: 2 cm cells reach 40 000 km from the origin.
       const Eigen::Vector2d cell = (p_world / kCell_m).array().floor();
       if (!(cell.cwiseAbs().maxCoeff() < 2e9)) continue;
-      const std::int64_t key = (static_cast<std::int64_t>(cell.x()) << 32) |
-                               static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.y()));
+      const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.x()))} << 32) |
+                                static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.y()));
       incoming_.push_back(Entry{key, p_world, scan_stamp_s});
     }
     // One per cell: of this scan's returns in a cell the last in beam order.

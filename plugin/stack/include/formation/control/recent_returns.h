@@ -44,7 +44,7 @@ class RecentReturns {
 
  private:
   struct Entry {
-    std::int64_t cell;
+    std::uint64_t cell;  // the cell's two 32-bit indices
     Eigen::Vector2d point_world_m;
     double stamp_s;
   };
