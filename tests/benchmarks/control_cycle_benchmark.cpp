@@ -21,17 +21,29 @@ struct Scene {
   LaserScan scan;
 };
 
-// The left follower of the triangle in a corridor 2 m wide whose left wall has a 0.9 m
-// doorway beside the robot; the leader 1.5 m ahead, the other follower 1.8 m to the right.
+// A corridor 2 m wide (y from -1 to 1 m) whose left wall has a 0.9 m doorway at x from
+// -0.2 to 0.7 m.
+harness::SegmentWorld corridor_with_doorway() {
+  return harness::SegmentWorld({{{-10.0, -1.0}, {10.0, -1.0}},
+                                {{-10.0, 1.0}, {-0.2, 1.0}},
+                                {{0.7, 1.0}, {10.0, 1.0}},
+                                {{-0.2, 1.0}, {-0.2, 2.0}},
+                                {{0.7, 1.0}, {0.7, 2.0}}});
+}
+
+// The scenarios' laser: 181 beams over 180 degrees, 0.16 m ahead of the robot's centre.
+harness::LaserSpec sick_lms200() {
+  harness::LaserSpec laser;
+  laser.T_robot_sensor.translation_m = {0.16, 0.0};
+  return laser;
+}
+
+// The left follower of the triangle in that corridor, beside the doorway; the leader
+// 1.2 m ahead, the other follower 0.9 m to the right.
 const Scene& scene() {
   static const Scene s = [] {
     Scene scene;
     scene.config = load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
-    const harness::SegmentWorld corridor({{{-10.0, -1.0}, {10.0, -1.0}},
-                                          {{-10.0, 1.0}, {-0.2, 1.0}},
-                                          {{0.7, 1.0}, {10.0, 1.0}},
-                                          {{-0.2, 1.0}, {-0.2, 2.0}},
-                                          {{0.7, 1.0}, {0.7, 2.0}}});
     const std::vector<Pose2> poses{{{1.2, 0.3}, 0.05}, {{0.0, 0.4}, 0.0}, {{0.1, -0.5}, -0.05}};
     for (const Pose2& pose : poses) {
       RobotState state;
@@ -40,9 +52,7 @@ const Scene& scene() {
       state.stamp_s = 100.0;
       scene.team.push_back(state);
     }
-    harness::LaserSpec laser;
-    laser.T_robot_sensor.translation_m = {0.16, 0.0};
-    scene.scan = corridor.scan(poses[1], laser, 100.0);
+    scene.scan = corridor_with_doorway().scan(poses[1], sick_lms200(), 100.0);
     return scene;
   }();
   return s;
@@ -65,6 +75,38 @@ void BM_FollowerControlCycle(benchmark::State& state) {
   }
   state.counters["segments"] = static_cast<double>(out.diagnostics.scan.segments_robot.size());
   state.counters["influential"] = static_cast<double>(out.diagnostics.environment.influential.size());
+  state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
+}
+
+// The same cycle after the follower has turned once round on the spot, a scan every 10
+// degrees: the braking limit's memory (ControllerOptions::return_memory_s) holds the
+// corridor's walls behind the laser's view, and they count as returns.
+void BM_FollowerControlCycleWithRememberedWalls(benchmark::State& state) {
+  const Scene& s = scene();
+  const harness::SegmentWorld corridor = corridor_with_doorway();
+  const harness::LaserSpec laser = sick_lms200();
+  FormationController controller(s.config, 1);
+  ControlInput input;
+  input.team = s.team;
+  ControlOutput out;
+  double now = 100.0;
+  LaserScan scan;
+  for (int k = 0; k <= 36; ++k, now += 0.05) {
+    input.own = *s.team[1];
+    input.own.T_world_robot.heading_rad = k * M_PI / 18.0;
+    for (auto& mate : input.team) mate->stamp_s = now;
+    input.own.stamp_s = now;
+    scan = corridor.scan(input.own.T_world_robot, laser, now);
+    input.scan = &scan;
+    input.now_s = now;
+    controller.step(input, &out);
+  }
+  for (auto _ : state) {
+    input.now_s = now;
+    controller.step(input, &out);
+    benchmark::DoNotOptimize(out.command);
+    now += 1e-6;
+  }
   state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
 }
 
@@ -140,6 +182,10 @@ void BM_MotionGenerator(benchmark::State& state) {
 constexpr int kRepetitions = 15;
 
 BENCHMARK(BM_FollowerControlCycle)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FollowerControlCycleWithRememberedWalls)
+    ->Repetitions(kRepetitions)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScanPoints)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_OutlierFilter, radius, OutlierFilterKind::kRadius)
     ->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
