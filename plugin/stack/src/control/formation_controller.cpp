@@ -7,8 +7,6 @@
 #include <stdexcept>
 
 #include "formation/common/saturation.h"
-#include "formation/control/free_arc.h"
-#include "formation/control/recent_returns.h"
 
 namespace formation {
 namespace {
@@ -301,8 +299,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
       static_returns_robot_m_.clear();
       for (const Eigen::Vector2d& p : diag.scan.kept.points_robot_m) {
         const bool on_teammate = std::any_of(teammate_zones_.begin(), teammate_zones_.end(), [&](const TeammateZone& zone) {
-          const Eigen::Vector2d q = zone.T_robot_zone.inverse_transform_point(p);
-          return std::abs(q.x()) <= 0.5 * zone.footprint.length_m && std::abs(q.y()) <= 0.5 * zone.footprint.width_m;
+          return zone.footprint.covers(zone.T_robot_zone.inverse_transform_point(p));
         });
         if (!on_teammate) static_returns_robot_m_.push_back(p);
       }

@@ -12,14 +12,14 @@ constexpr double kStraightCurvature_per_m = 1e-3;
 
 // True when `p` (robot frame at the arc's start) lies under the footprint placed at arc
 // length s_m along the arc of curvature k.
-bool covered_at(const Eigen::Vector2d& p, double k, double s_m, double half_length_m, double half_width_m) {
+bool covered_at(const Eigen::Vector2d& p, double k, double s_m, const Footprint& footprint) {
   const double heading = k * s_m;
   const double c = std::cos(heading), sn = std::sin(heading);
   const Eigen::Vector2d origin(std::sin(heading) / k, (1.0 - std::cos(heading)) / k);
   const Eigen::Vector2d d = p - origin;
   const double x = c * d.x() + sn * d.y();
   const double y = -sn * d.x() + c * d.y();
-  return std::abs(x) <= half_length_m && std::abs(y) <= half_width_m;
+  return footprint.covers({x, y});
 }
 
 }  // namespace
@@ -43,7 +43,7 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
     for (int i = 0; i <= steps; ++i) {
       const double s_m = std::min(horizon_m, i * step_m);
       if ((i - 1) * step_m >= free_m) break;  // cannot be reached sooner than one found before
-      if (covered_at(p, curvature_per_m, s_m, half_length_m, half_width_m)) {
+      if (covered_at(p, curvature_per_m, s_m, footprint)) {
         free_m = i == 0 ? 0.0 : std::min(horizon_m, (i - 1) * step_m);
         break;
       }
@@ -67,7 +67,7 @@ double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, d
       // The point in the frame of the footprint turned by `angle`.
       const double c = std::cos(angle), sn = std::sin(angle);
       const double x = c * p.x() + sn * p.y(), y = -sn * p.x() + c * p.y();
-      if (std::abs(x) <= half_length_m && std::abs(y) <= half_width_m) {
+      if (footprint.covers({x, y})) {
         free_rad = i == 0 ? 0.0 : std::min(horizon_rad, (i - 1) * step_rad);
         break;
       }
