@@ -1,6 +1,7 @@
 # Simulation core shared by the harness, the demo and the tests.
 add_library(harness_sim STATIC
   src/diff_drive_robot.cpp
+  src/odometry.cpp
   src/grid_world.cpp
   src/oriented_box.cpp
   src/radio.cpp

@@ -61,6 +61,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   models.drive = scenario.drive;
   models.laser = scenario.laser;
   models.localisation = scenario.localisation;
+  models.odometry = scenario.odometry;
   models.radio = scenario.radio;
   models.robot_length_m = scenario.robot_length_m;
   models.robot_width_m = scenario.robot_width_m;
@@ -155,6 +156,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
         formation::ControlInput input;
         input.now_s = now;
         input.own = estimates[k];
+        input.T_odom_robot = team.odometry(k);
         input.scan = delivered;
         input.team = team.received_by(k);
         if (k == leader) {

@@ -74,7 +74,18 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
     // The continuous check, only where the clearance before the step does not already
     // prove the motion clear of the walls.
     bool hit = nearest <= 0.0;
-    if (!hit && lower_before <= reach[k]) hit = collision_.sweep(before[k], after[k].T_world_box).collides;
+    if (!hit && lower_before <= reach[k] && collision_.sweep(before[k], after[k].T_world_box).collides) {
+      // It touched within the step and is clear again at its end (a corner grazing a
+      // wall's corner): the clearance over the step was 0.
+      hit = true;
+      figures.min_clearance_m = 0.0;
+      if (result->min_clearance_m > 0.0) {
+        result->min_clearance_m = 0.0;
+        result->min_clearance_where_m = after[k].T_world_box.translation_m;
+        result->min_clearance_time_s = time_s;
+        result->min_clearance_robot = names_[k];
+      }
+    }
     if (hit) record_contact("robot '" + names_[k] + "' touched a wall or person at t = " + std::to_string(time_s) + " s", result);
   }
   for (std::size_t a = 0; a < n; ++a) {
@@ -92,8 +103,10 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
       } else {
         ++skipped_queries_;
       }
-      if (!hit && lower_before <= pair_reach) {
-        hit = CollisionWorld::sweep_pair(before[a], after[a].T_world_box, before[b], after[b].T_world_box).collides;
+      if (!hit && lower_before <= pair_reach &&
+          CollisionWorld::sweep_pair(before[a], after[a].T_world_box, before[b], after[b].T_world_box).collides) {
+        hit = true;
+        result->min_inter_robot_distance_m = 0.0;  // they touched within the step
       }
       if (hit) {
         record_contact("robots '" + names_[a] + "' and '" + names_[b] + "' touched at t = " + std::to_string(time_s) + " s",

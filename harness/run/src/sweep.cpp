@@ -64,6 +64,9 @@ nlohmann::ordered_json fault_levels(const Scenario& s) {
   f["spurious_readings"] = s.faults.spurious_reading_probability;
   f["localisation_position_sigma_m"] = s.localisation.position_sigma_m;
   f["drift_m_per_sqrt_s"] = s.faults.localisation_drift_m_per_sqrt_s;
+  f["odometry"] = s.odometry.enabled ? nlohmann::ordered_json{{"linear_scale_sigma", s.odometry.linear_scale_sigma},
+                                                              {"angular_scale_sigma", s.odometry.angular_scale_sigma}}
+                                     : nlohmann::ordered_json(nullptr);
   f["radio_latency_ms"] = 1000.0 * s.radio.latency_s;
   f["radio_loss"] = s.radio.loss_probability;
   if (s.faults.radio_blackout) {

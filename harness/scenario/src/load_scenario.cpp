@@ -208,6 +208,12 @@ Scenario load_scenario(const std::string& path) {
       localisation.angle_deg("heading_sigma_deg", s.localisation.heading_sigma_rad, non_negative());
   localisation.finish();
 
+  MapReader odometry(ctx, r.child("odometry"), "odometry");
+  s.odometry.enabled = odometry.boolean("enabled", s.odometry.enabled);
+  s.odometry.linear_scale_sigma = odometry.real("linear_scale_sigma", s.odometry.linear_scale_sigma, non_negative());
+  s.odometry.angular_scale_sigma = odometry.real("angular_scale_sigma", s.odometry.angular_scale_sigma, non_negative());
+  odometry.finish();
+
   MapReader radio(ctx, r.child("radio"), "radio");
   s.radio.latency_s = radio.real("latency_ms", 1000.0 * s.radio.latency_s, non_negative()) / 1000.0;
   s.radio.loss_probability = radio.real("loss", s.radio.loss_probability, between(0.0, 1.0));

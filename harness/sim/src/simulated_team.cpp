@@ -12,6 +12,10 @@ SimulatedTeam::SimulatedTeam(const std::vector<formation::Pose2>& T_world_robot_
     robots_.emplace_back(T_world_robot_start[k], models_.drive);
     lasers_.emplace_back(models_.laser, component_generator(seed, component_id(Component::kLaser, k)));
     localisation_generators_.push_back(component_generator(seed, component_id(Component::kLocalisation, k)));
+    if (models_.odometry.enabled) {
+      std::mt19937_64 odometry_generator = component_generator(seed, component_id(Component::kOdometry, k));
+      odometry_.emplace_back(models_.odometry, &odometry_generator);
+    }
   }
   estimates_.resize(robots_.size());
 }
@@ -40,7 +44,10 @@ formation::LaserScan SimulatedTeam::scan(formation::RobotIndex k, double now_s, 
 }
 
 void SimulatedTeam::physics_step(double dt_s) {
-  for (DiffDriveRobot& robot : robots_) robot.step(dt_s);
+  for (std::size_t k = 0; k < robots_.size(); ++k) {
+    robots_[k].step(dt_s);
+    if (!odometry_.empty()) odometry_[k].integrate(robots_[k].velocity(), dt_s);
+  }
   bodies_current_ = false;
 }
 

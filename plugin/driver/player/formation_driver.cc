@@ -47,6 +47,10 @@ class PlayerCfgSource : public formation::driver::CfgSource {
 
 PlayerPose2d to_pose(const player_pose2d_t& p) { return {p.px, p.py, p.pa}; }
 
+bool same_device(const player_devaddr_t& a, const player_devaddr_t& b) {
+  return a.host == b.host && a.robot == b.robot && a.interf == b.interf && a.index == b.index;
+}
+
 class FormationDriver : public ThreadedDriver {
  public:
   FormationDriver(ConfigFile* cf, int section);
@@ -214,12 +218,19 @@ int FormationDriver::ProcessMessage(QueuePointer& resp_queue, player_msghdr* hdr
   if (Message::MatchMessage(hdr, PLAYER_MSGTYPE_DATA, PLAYER_POSITION2D_DATA_STATE, input_addr_)) {
     const auto* state = static_cast<player_position2d_data_t*>(data);
     core_->on_own_state(hdr->timestamp, to_pose(state->pos), to_pose(state->vel));
+    // One device as both input and output: its pose is the odometry too.
+    if (same_device(input_addr_, output_addr_)) core_->on_odometry(hdr->timestamp, to_pose(state->pos));
     // Our own position2d carries the robot's state, so teammates and clients see it.
     player_position2d_data_t out = *state;
     Publish(position_addr_, PLAYER_MSGTYPE_DATA, PLAYER_POSITION2D_DATA_STATE, &out, sizeof out, &hdr->timestamp);
     return 0;
   }
-  if (Message::MatchMessage(hdr, PLAYER_MSGTYPE_DATA, PLAYER_POSITION2D_DATA_STATE, output_addr_)) return 0;
+  if (Message::MatchMessage(hdr, PLAYER_MSGTYPE_DATA, PLAYER_POSITION2D_DATA_STATE, output_addr_)) {
+    // The robot base's dead-reckoned pose (used unless the block says `odometry none`).
+    const auto* state = static_cast<player_position2d_data_t*>(data);
+    core_->on_odometry(hdr->timestamp, to_pose(state->pos));
+    return 0;
+  }
   if (Message::MatchMessage(hdr, PLAYER_MSGTYPE_DATA, PLAYER_LASER_DATA_SCAN, laser_addr_)) {
     const auto* scan = static_cast<player_laser_data_t*>(data);
     PlayerLaserScan converted;

@@ -106,6 +106,22 @@ TEST(RecentReturns, ARepeatedScanIsNotRecordedAgain) {
   EXPECT_EQ(memory.size(), 2u);
 }
 
+// Cleared (its frame changed), the memory holds nothing, and the scan it last recorded may
+// be recorded again, placed in the new frame.
+TEST(RecentReturns, ClearedItForgetsEverythingAndTakesTheLastScanAgain) {
+  RecentReturns memory(3.0, 1.5);
+  memory.record({{0.5, 0.0}, {0.0, 0.5}}, Pose2{}, 1.0, 1.0);
+  ASSERT_EQ(memory.size(), 2u);
+  memory.clear();
+  EXPECT_EQ(memory.size(), 0u);
+  const Pose2 facing_away{{0.0, 0.0}, M_PI};
+  EXPECT_TRUE(unseen(memory, forward_scan(1.0), facing_away, 1.0).empty());
+  memory.record({{0.5, 0.0}}, Pose2{{5.0, 0.0}, 0.0}, 1.0, 1.0);
+  const std::vector<Eigen::Vector2d> points = unseen(memory, forward_scan(1.0), Pose2{{5.0, 0.0}, M_PI}, 1.0);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR(points[0].x(), -0.5, 1e-12);
+}
+
 TEST(RecentReturns, NoMemoryRemembersNothing) {
   RecentReturns memory(0.0, 1.5);
   memory.record({{0.5, 0.0}}, Pose2{}, 1.0, 1.0);

@@ -58,6 +58,8 @@ TEST(DriverOptions, DefaultsComeFromTheFormationConfig) {
   EXPECT_EQ(options.formation.gains.spring_stiffness_N_per_m, 30.0);
   EXPECT_FALSE(options.leader_map);
   EXPECT_FALSE(options.initial_goal);
+  EXPECT_TRUE(options.odometry_from_output);
+  EXPECT_FALSE(parse_driver_options(block("left", {{"odometry", {"none"}}})).odometry_from_output);
 }
 
 TEST(DriverOptions, OverridesConvertDegreesAndKeepMetres) {
@@ -117,6 +119,8 @@ TEST(DriverOptions, BadBlocksAreRefusedNamingOptionAndValue) {
   EXPECT_TRUE(has(m, "goal") && has(m, "follower")) << m;
   m = refusal(FakeCfg(std::map<std::string, std::vector<std::string>>{{"robot", {"left"}}}));
   EXPECT_TRUE(has(m, "config") && has(m, "required")) << m;
+  m = refusal(block("left", {{"odometry", {"wheels"}}}));
+  EXPECT_TRUE(has(m, "odometry") && has(m, "'wheels'") && has(m, "output or none")) << m;
   m = refusal(block("leader", {{"map", {"missing.yaml"}}}));
   EXPECT_TRUE(has(m, "missing.yaml")) << m;
 }
@@ -188,6 +192,33 @@ TEST(DriverCore, FollowerBrakesOnStaleInputLaserOrTeammatesAndRecovers) {
   EXPECT_EQ(c.safe_stop, SafeStopReason::kOwnStateInvalid);
   c = feed(4.5, true, true, true);
   EXPECT_EQ(c.safe_stop, SafeStopReason::kNone);
+}
+
+// The output device's pose is the robot's odometry: the braking limit's memory is kept in
+// its frame while it comes in, in the world frame once it has gone quiet for longer than
+// stale_timeout (1 s), and never with `odometry none`.
+TEST(DriverCore, TheMemoryUsesTheOutputDevicesOdometryWhileItIsFresh) {
+  const auto memory_frames = [](const FakeCfg& cfg) {
+    DriverCore core(parse_driver_options(cfg));
+    std::vector<bool> in_odometry;
+    for (int k = 0; k < 30; ++k) {
+      const double t = 0.1 * k;
+      core.on_own_state(t, {-1.2, 0.9, 0.0}, {});
+      if (k < 10) core.on_odometry(t, {3.0, -4.0, 0.5});  // its own frame: anywhere
+      core.on_scan(t, corridor_scan(), Pose2{{0.16, 0.0}, 0.0});
+      core.on_teammate_state(0, t, {0.0, 0.0, 0.0}, {});
+      core.on_teammate_state(2, t, {-1.2, -0.9, 0.0}, {});
+      const DriverCycle cycle = core.cycle(t);
+      EXPECT_EQ(cycle.safe_stop, SafeStopReason::kNone);
+      in_odometry.push_back(core.diagnostics().memory_in_odometry_frame);
+    }
+    return in_odometry;
+  };
+  const std::vector<bool> with = memory_frames(block("left"));
+  EXPECT_TRUE(with[0] && with[9] && with[19]);  // the last pose, 0.9 s before, is fresh
+  EXPECT_FALSE(with[20] || with[29]);          // older than 1 s
+  const std::vector<bool> without = memory_frames(block("left", {{"odometry", {"none"}}}));
+  EXPECT_FALSE(without[0] || without[9]);
 }
 
 TEST(DriverCore, UsedScanKeepsOnlyTheReturnsTheStackUsed) {

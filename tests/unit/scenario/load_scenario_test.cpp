@@ -77,6 +77,12 @@ people:
   ASSERT_EQ(s.people.size(), 1u);
   EXPECT_TRUE(s.people[0].back_and_forth);
   EXPECT_EQ(s.people[0].waypoints_world_m.size(), 2u);
+  EXPECT_TRUE(s.odometry.enabled);  // by default
+  const Scenario without = load_scenario(write(std::string(kGood) + "odometry: {enabled: false}\n"));
+  EXPECT_FALSE(without.odometry.enabled);
+  const Scenario sloppy = load_scenario(write(std::string(kGood) + "odometry: {linear_scale_sigma: 0.05}\n"));
+  EXPECT_EQ(sloppy.odometry.linear_scale_sigma, 0.05);
+  EXPECT_EQ(sloppy.odometry.angular_scale_sigma, OdometryModel{}.angular_scale_sigma);
 }
 
 TEST_F(ScenarioFiles, RejectsBadMapsAndFiles) {
@@ -133,6 +139,9 @@ TEST_F(ScenarioFiles, RejectsBadValues) {
   expect_rejected(std::string(kGood) + "faults: {robot_failure: {robot: left, kind: explodes}}\n",
                   {"faults.robot_failure.kind", "'explodes'"});
   expect_rejected(std::string(kGood) + "faults: {lightning: 1}\n", {"faults", "lightning"});
+  expect_rejected(std::string(kGood) + "odometry: {angular_scale_sigma: -0.02}\n",
+                  {"odometry.angular_scale_sigma", "-0.02"});
+  expect_rejected(std::string(kGood) + "odometry: {enabled: 2}\n", {"odometry.enabled", "true or false", "'2'"});
 }
 
 TEST_F(ScenarioFiles, ReadsFaults) {

@@ -1,9 +1,11 @@
-// The simulated laser, the robot's drive and localisation, and the radio.
+// The simulated laser, the robot's drive, odometry and localisation, and the radio.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "formation/common/angle.h"
 #include "harness/sim/diff_drive_robot.h"
+#include "harness/sim/odometry.h"
 #include "harness/sim/radio.h"
 #include "harness/sim/seeded_random.h"
 #include "harness/sim/simulated_laser.h"
@@ -178,6 +180,53 @@ TEST(Localisation, NoiseHasItsDeviations) {
   }
   EXPECT_NEAR(std::sqrt(sum_sq_x / n), model.position_sigma_m, 0.1 * model.position_sigma_m);
   EXPECT_NEAR(std::sqrt(sum_sq_theta / n), model.heading_sigma_rad, 0.1 * model.heading_sigma_rad);
+}
+
+// Without calibration errors, odometry is the true motion since the start, in the frame
+// of the start pose: the robot's start pose inverse, composed with its true pose.
+TEST(Odometry, WithoutErrorsItIsTheTrueMotionFromTheStart) {
+  const formation::Pose2 T_world_start{{1.0, -2.0}, 0.7};
+  DiffDriveRobot robot(T_world_start, unlimited_drive());
+  OdometryModel model;
+  model.linear_scale_sigma = model.angular_scale_sigma = 0.0;
+  std::mt19937_64 generator = component_generator(1, 6);
+  Odometry odometry(model, &generator);
+  const formation::VelocityCommand commands[] = {{0.5, 0.0}, {0.3, 0.8}, {0.0, -1.2}, {-0.2, 0.4}};
+  for (const formation::VelocityCommand& command : commands) {
+    robot.command(command);
+    for (int k = 0; k < 100; ++k) {
+      robot.step(0.01);
+      odometry.integrate(robot.velocity(), 0.01);
+    }
+  }
+  const Eigen::Vector2d expected = T_world_start.inverse_transform_point(robot.pose().translation_m);
+  EXPECT_NEAR((odometry.T_odom_robot().translation_m - expected).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(formation::wrap_angle(odometry.T_odom_robot().heading_rad - (robot.pose().heading_rad - 0.7)), 0.0, 1e-9);
+}
+
+// Each robot's odometry scales its travel and its turn by factors of its own: driven 1 m
+// straight and turned a quarter in place, 2000 robots' odometry reads 1 m and 90 degrees
+// scaled by factors whose spread is the model's deviations.
+TEST(Odometry, ScalesTravelAndTurnByCalibrationErrorsOfTheirDeviations) {
+  const OdometryModel model;  // 1 % of the travel, 2 % of the turn
+  const int n = 2000;
+  double sum_sq_travel = 0.0, sum_sq_turn = 0.0;
+  for (int k = 0; k < n; ++k) {
+    std::mt19937_64 generator = component_generator(static_cast<std::uint64_t>(k), 6);
+    Odometry straight(model, &generator);
+    for (int step = 0; step < 100; ++step) straight.integrate({1.0, 0.0}, 0.01);
+    EXPECT_NEAR(straight.T_odom_robot().translation_m.y(), 0.0, 1e-12);
+    const double travel_scale = straight.T_odom_robot().translation_m.x();
+    generator = component_generator(static_cast<std::uint64_t>(k), 6);
+    Odometry turning(model, &generator);  // the same robot: the same factors
+    for (int step = 0; step < 100; ++step) turning.integrate({0.0, M_PI / 2.0}, 0.01);
+    EXPECT_NEAR(turning.T_odom_robot().translation_m.norm(), 0.0, 1e-12);
+    const double turn_scale = turning.T_odom_robot().heading_rad / (M_PI / 2.0);
+    sum_sq_travel += std::pow(travel_scale - 1.0, 2);
+    sum_sq_turn += std::pow(turn_scale - 1.0, 2);
+  }
+  EXPECT_NEAR(std::sqrt(sum_sq_travel / n), model.linear_scale_sigma, 0.1 * model.linear_scale_sigma);
+  EXPECT_NEAR(std::sqrt(sum_sq_turn / n), model.angular_scale_sigma, 0.1 * model.angular_scale_sigma);
 }
 
 formation::RobotState state_at(double stamp_s) {

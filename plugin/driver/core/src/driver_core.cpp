@@ -38,6 +38,12 @@ void DriverCore::on_own_state(double stamp_s, const PlayerPose2d& pose, const Pl
   own_ = to_state(stamp_s, pose, velocity);
 }
 
+void DriverCore::on_odometry(double stamp_s, const PlayerPose2d& pose) {
+  if (!options_.odometry_from_output) return;
+  T_odom_robot_ = Pose2{{pose.px, pose.py}, pose.pa};
+  odometry_stamp_s_ = stamp_s;
+}
+
 void DriverCore::on_teammate_state(RobotIndex robot, double stamp_s, const PlayerPose2d& pose,
                                    const PlayerPose2d& velocity) {
   if (robot < team_.size() && robot != options_.self) team_[robot] = to_state(stamp_s, pose, velocity);
@@ -79,6 +85,9 @@ DriverCycle DriverCore::cycle(double now_s) {
   if (now_s - own_->stamp_s > timeouts.teammate_timeout_s) {
     input.own.T_world_robot.translation_m.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
+  // Odometry that has gone quiet is not used: the memory falls back to the world frame
+  // (and forgets, since its frame changed).
+  if (T_odom_robot_ && now_s - odometry_stamp_s_ <= timeouts.teammate_timeout_s) input.T_odom_robot = T_odom_robot_;
   input.scan = scan_ ? &*scan_ : nullptr;
   // The leader's planner gets no scan once the laser has gone quiet, and asks to stop
   // (kNoScan); followers judge their scan's age themselves.

@@ -172,6 +172,11 @@ DriverOptions parse_driver_options(const CfgSource& cfg) {
       in.fail("safe_behaviour", "must be brake or drop_links, got '" + behaviour + "'");
     }
   }
+  if (in.has("odometry")) {
+    const std::string source = in.text("odometry");
+    if (source != "output" && source != "none") in.fail("odometry", "must be output or none, got '" + source + "'");
+    options.odometry_from_output = source == "output";
+  }
   if (in.has("map")) {
     if (!options.is_leader) in.fail("map", "is for the leader's planner; '" + options.robot_name + "' is a follower");
     options.leader_map = load_map_server_yaml(in.path("map"));  // throws, naming the map file

@@ -13,6 +13,7 @@
 #include "harness/sim/diff_drive_robot.h"
 #include "harness/scenario/observation_spec.h"
 #include "harness/sim/fault_model.h"
+#include "harness/sim/odometry.h"
 #include "harness/sim/radio.h"
 #include "harness/sim/simulated_laser.h"
 #include "harness/sim/walking_person.h"
@@ -44,6 +45,7 @@ struct Scenario {
   LaserModel laser;
   DriveModel drive;
   LocalisationModel localisation;
+  OdometryModel odometry;
   RadioModel radio;
   std::vector<WalkingPerson> people;
   FaultModel faults;

@@ -10,6 +10,7 @@
 #include "formation/common/robot_state.h"
 #include "harness/sim/diff_drive_robot.h"
 #include "harness/sim/grid_world.h"
+#include "harness/sim/odometry.h"
 #include "harness/sim/oriented_box.h"
 #include "harness/sim/radio.h"
 #include "harness/sim/simulated_laser.h"
@@ -21,12 +22,13 @@ struct TeamModels {
   DriveModel drive;
   LaserModel laser;
   LocalisationModel localisation;
+  OdometryModel odometry;
   RadioModel radio;
   double robot_length_m = 0.51;  ///< footprint, a Pioneer 3-AT's [m]
   double robot_width_m = 0.50;
 };
 
-/// The simulated robots of one run: bodies, lasers, localisation and the radio between
+/// The simulated robots of one run: bodies, lasers, odometry, localisation and the radio between
 /// them, each component with its own generator from the run's seed. One control cycle is
 /// localise_and_exchange(), then scan() and command() per robot; between cycles,
 /// physics_step(). The harness's runner and the simulator benchmark both drive it.
@@ -48,6 +50,12 @@ class SimulatedTeam {
   /// arrived by `now_s`. Returns the estimates, by robot.
   const std::vector<formation::RobotState>& localise_and_exchange(
       double now_s, const std::function<void(formation::RobotIndex, formation::RobotState*)>& adjust = {});
+  /// Robot k's pose in its odometry frame now [m, rad], or nullopt when the robots have no
+  /// odometry (OdometryModel::enabled).
+  std::optional<formation::Pose2> odometry(formation::RobotIndex k) const {
+    if (odometry_.empty()) return std::nullopt;
+    return odometry_[k].T_odom_robot();
+  }
   /// The teammates' states robot k has received so far (see Radio::received_by).
   const std::vector<std::optional<formation::RobotState>>& received_by(formation::RobotIndex k) const {
     return radio_.received_by(k);
@@ -74,6 +82,7 @@ class SimulatedTeam {
   std::vector<DiffDriveRobot> robots_;
   std::vector<SimulatedLaser> lasers_;
   std::vector<std::mt19937_64> localisation_generators_;
+  std::vector<Odometry> odometry_;  // by robot; empty without odometry
   Radio radio_;
   std::vector<formation::RobotState> estimates_;
   std::vector<OrientedBox> bodies_;  // footprints since the last physics step

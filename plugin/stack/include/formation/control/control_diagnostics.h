@@ -53,6 +53,11 @@ struct ControlDiagnostics {
   /// [rad] (+inf when clear within a quarter turn, or the limit is off).
   double free_turn_left_rad = std::numeric_limits<double>::infinity();
   double free_turn_right_rad = std::numeric_limits<double>::infinity();
+  /// Whether the braking limit's memory of returns was kept in the odometry frame this
+  /// cycle (the input had a finite odometry pose) rather than the localisation's world
+  /// frame, and how many returns it held after this cycle's scan.
+  bool memory_in_odometry_frame = false;
+  std::size_t remembered_returns = 0;
   /// A follower listed before this one was beside it, so it held back (followers).
   bool giving_way = false;
   MotionStep motion;

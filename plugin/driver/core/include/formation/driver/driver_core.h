@@ -61,6 +61,9 @@ class DriverCore {
 
   /// The robot's own pose (world) and velocity (robot frame) from the "input" device.
   void on_own_state(double stamp_s, const PlayerPose2d& pose, const PlayerPose2d& velocity);
+  /// The robot's pose in its odometry frame [m, rad] from the "output" device, when
+  /// DriverOptions::odometry_from_output; ignored otherwise.
+  void on_odometry(double stamp_s, const PlayerPose2d& pose);
   /// A teammate's state from its position2d device (the teammate's own driver).
   void on_teammate_state(RobotIndex robot, double stamp_s, const PlayerPose2d& pose, const PlayerPose2d& velocity);
   /// A scan from the laser mounted at `T_robot_laser` (Player's laser geometry pose).
@@ -71,6 +74,8 @@ class DriverCore {
 
   /// Runs one control cycle at `now_s`.
   DriverCycle cycle(double now_s);
+  /// What the last cycle's controller computed (for logs and tests).
+  const ControlDiagnostics& diagnostics() const { return output_.diagnostics; }
 
  private:
   DriverOptions options_;
@@ -78,6 +83,8 @@ class DriverCore {
   std::unique_ptr<LeaderAttraction> attraction_;
   std::optional<GoalPose> goal_;
   std::optional<RobotState> own_;
+  std::optional<Pose2> T_odom_robot_;
+  double odometry_stamp_s_ = 0.0;
   std::optional<LaserScan> scan_;
   PlayerLaserScan player_scan_;
   std::vector<std::optional<RobotState>> team_;

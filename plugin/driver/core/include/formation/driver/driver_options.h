@@ -32,6 +32,12 @@ struct DriverOptions {
   std::optional<OccupancyMap> leader_map;
   /// Optional goal at start-up (`goal [x y yaw]`, m m deg).
   std::optional<GoalPose> initial_goal;
+  /// Whether the pose the "output" position2d reports is the robot's odometry (`odometry
+  /// output`, the default: Player's drivers of a robot's base, p2os or Stage's position2d,
+  /// report their dead-reckoned pose there) or the robot has none to offer (`odometry
+  /// none`: an output device that reports no pose). With odometry the braking limit keeps
+  /// its memory of returns in the odometry frame (ControlInput::T_odom_robot).
+  bool odometry_from_output = true;
 };
 
 /// Reads and checks the options of a driver block. Throws formation::ConfigError naming
