@@ -406,10 +406,10 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
     const LaserScan before = world.scan(team[2]->T_world_robot, laser, 1.0);
     controller.step(input_for(2, team, &before, 1.0), &out);
     EXPECT_FALSE(out.diagnostics.scan.kept.points_robot_m.empty());
-    for (auto& state : team) state->stamp_s = 1.1;
+    for (auto& state : team) state->stamp_s = 2.0;  // a quarter turn takes 1 s at 1.5 rad/s
     team[2]->T_world_robot.heading_rad = -M_PI / 2.0;
-    const LaserScan after = world.scan(team[2]->T_world_robot, laser, 1.1);
-    controller.step(input_for(2, team, &after, 1.1), &out);
+    const LaserScan after = world.scan(team[2]->T_world_robot, laser, 2.0);
+    controller.step(input_for(2, team, &after, 2.0), &out);
     EXPECT_TRUE(out.diagnostics.scan.kept.points_robot_m.empty());  // the laser no longer sees it
     EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
     return out.diagnostics.free_turn_left_rad;
@@ -422,6 +422,51 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
 
 // The same place, but what the laser saw there was a teammate, which the radio then puts
 // far away: returns on a teammate's zone are not remembered, so nothing holds the turn.
+// The same wall, seen, then out of view once the robot has turned away, and the robot's
+// localisation off by 3 cm in the second cycle (its noise): kept in the world frame, the
+// remembered wall moves with that error; kept in the odometry frame, it stays where it
+// was, so the free turn is the one without the error (narrow passage, seed 274: the free
+// turn jumped by up to 26 degrees from cycle to cycle beside a wall behind the laser).
+// A jump in the odometry frame faster than the robot can move (a reset), and a change of
+// frame, forget what is remembered.
+TEST(BrakingLimit, RemembersInTheOdometryFrameAndForgetsWhenItJumps) {
+  harness::LaserSpec laser;
+  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  const FormationConfig config = triangle_config();
+  enum class Odometry { kNone, kTrue, kJumps, kStarts };
+  const auto free_turn_left = [&](const Eigen::Vector2d& localisation_error_m, Odometry odometry) {
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    const Eigen::Vector2d p = team[2]->T_world_robot.translation_m;
+    const harness::SegmentWorld world({{{p.x() + 0.1, p.y() + 0.27}, {p.x() + 0.3, p.y() + 0.27}}});
+    FormationController controller(config, 2);
+    ControlOutput out;
+    const LaserScan before = world.scan(team[2]->T_world_robot, laser, 1.0);
+    ControlInput input = input_for(2, team, &before, 1.0);
+    // The odometry frame here is the world frame: the true pose.
+    if (odometry != Odometry::kNone && odometry != Odometry::kStarts) input.T_odom_robot = team[2]->T_world_robot;
+    controller.step(input, &out);
+    for (auto& state : team) state->stamp_s = 2.0;
+    team[2]->T_world_robot.heading_rad = -M_PI / 2.0;
+    const LaserScan after = world.scan(team[2]->T_world_robot, laser, 2.0);
+    const Pose2 T_world_robot_true = team[2]->T_world_robot;
+    team[2]->T_world_robot.translation_m += localisation_error_m;
+    input = input_for(2, team, &after, 2.0);
+    if (odometry == Odometry::kTrue || odometry == Odometry::kStarts) input.T_odom_robot = T_world_robot_true;
+    if (odometry == Odometry::kJumps) input.T_odom_robot = Pose2{};  // reset to its origin, 1.5 m away
+    controller.step(input, &out);
+    EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    return out.diagnostics.free_turn_left_rad;
+  };
+  const Eigen::Vector2d none = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d error(0.03, 0.03);
+  const double without_error_rad = free_turn_left(none, Odometry::kNone);
+  ASSERT_LE(without_error_rad, deg_to_rad(4.7));
+  EXPECT_NE(free_turn_left(error, Odometry::kNone), without_error_rad);
+  EXPECT_EQ(free_turn_left(error, Odometry::kTrue), without_error_rad);
+  EXPECT_EQ(free_turn_left(none, Odometry::kJumps), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(free_turn_left(none, Odometry::kStarts), std::numeric_limits<double>::infinity());
+}
+
 TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
   harness::LaserSpec laser;
   laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
@@ -439,11 +484,11 @@ TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
   const LaserScan before = teammate_body.scan(T_world_robot, laser, 1.0);
   controller.step(input_for(2, team, &before, 1.0), &out);
   ASSERT_FALSE(out.diagnostics.scan.kept.points_robot_m.empty());
-  for (auto& state : team) state->stamp_s = 1.1;
+  for (auto& state : team) state->stamp_s = 2.0;  // a quarter turn takes 1 s
   team[1]->T_world_robot.translation_m += Eigen::Vector2d(0.0, 3.0);  // gone, by the radio
   team[2]->T_world_robot.heading_rad = -M_PI / 2.0;
-  const LaserScan after = empty_scan(1.1);
-  controller.step(input_for(2, team, &after, 1.1), &out);
+  const LaserScan after = empty_scan(2.0);
+  controller.step(input_for(2, team, &after, 2.0), &out);
   ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
   EXPECT_EQ(out.diagnostics.free_turn_left_rad, std::numeric_limits<double>::infinity());
 }

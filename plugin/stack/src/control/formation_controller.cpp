@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "formation/common/angle.h"
 #include "formation/common/saturation.h"
 
 namespace formation {
@@ -22,6 +23,13 @@ constexpr double kArcStep_m = 0.02;
 constexpr double kTurnHorizon_rad = M_PI / 2.0;
 constexpr double kTurnStep_rad = M_PI / 180.0;
 constexpr double kTurnMargin_rad = 3.0 * M_PI / 180.0;
+
+// How far beyond what the robot can drive between two cycles its pose in the memory's
+// frame may move before the memory counts it as a jump of the frame and forgets [m, rad]:
+// well above a localisation's noise of a few centimetres and degrees, well below a
+// relocalisation's or an odometry reset's jump.
+constexpr double kMemoryJump_m = 0.25;
+constexpr double kMemoryJump_rad = 20.0 * M_PI / 180.0;
 
 // The speed v that stops within `room` when the robot goes on at v for one control period
 // `period_s` [s] before it decelerates at `deceleration`: v T + v^2 / (2 a) = room. Linear
@@ -156,6 +164,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.free_turn_left_rad = std::numeric_limits<double>::infinity();
   diag.free_turn_right_rad = std::numeric_limits<double>::infinity();
   diag.giving_way = false;
+  diag.memory_in_odometry_frame = false;
+  diag.remembered_returns = recent_returns_.size();
 
   if (!input.own.is_finite() || !std::isfinite(input.now_s)) {
     brake(SafeStopReason::kOwnStateInvalid, out);
@@ -294,8 +304,31 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // Ground the scan no longer shows, beside and behind the robot, is taken from the
     // returns of the last return_memory_s. A return on a teammate's zone is not
     // remembered: the radio places the teammate, and where it was is not where it is.
+    // The memory's frame is the robot's odometry when it has one, so that the
+    // localisation's noise (1 cm at the default levels) does not move remembered walls
+    // from cycle to cycle: beside a wall behind the laser's view, the free turn computed
+    // from them jumped by up to 26 degrees between cycles, and a follower turned in those
+    // bursts (narrow passage). A change of frame, or a jump in it faster than the robot
+    // can move (an odometry reset, a relocalisation), forgets what the memory holds.
+    const bool has_odometry = input.T_odom_robot.has_value() && input.T_odom_robot->is_finite();
+    const MemoryFrame frame = has_odometry ? MemoryFrame::kOdometry : MemoryFrame::kWorld;
+    const Pose2& T_memory_robot = has_odometry ? *input.T_odom_robot : T_world_robot;
+    if (frame != memory_frame_) {
+      recent_returns_.clear();
+    } else {
+      const double elapsed_s = std::max(0.0, input.now_s - memory_pose_last_s_);
+      const double reach_m = config_.motion_limits.max_forward_mps * elapsed_s + kMemoryJump_m;
+      const double turn_rad = config_.motion_limits.max_angular_radps * elapsed_s + kMemoryJump_rad;
+      if ((T_memory_robot.translation_m - T_memory_robot_last_.translation_m).norm() > reach_m ||
+          std::abs(wrap_angle(T_memory_robot.heading_rad - T_memory_robot_last_.heading_rad)) > turn_rad) {
+        recent_returns_.clear();
+      }
+    }
+    memory_frame_ = frame;
+    T_memory_robot_last_ = T_memory_robot;
+    memory_pose_last_s_ = input.now_s;
     if (input.scan != nullptr) {
-      recent_returns_.append_unseen(*input.scan, T_world_robot, input.now_s, &obstacles_.points_robot_m);
+      recent_returns_.append_unseen(*input.scan, T_memory_robot, input.now_s, &obstacles_.points_robot_m);
       static_returns_robot_m_.clear();
       for (const Eigen::Vector2d& p : diag.scan.kept.points_robot_m) {
         const bool on_teammate = std::any_of(teammate_zones_.begin(), teammate_zones_.end(), [&](const TeammateZone& zone) {
@@ -303,8 +336,10 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
         });
         if (!on_teammate) static_returns_robot_m_.push_back(p);
       }
-      recent_returns_.record(static_returns_robot_m_, T_world_robot, input.scan->stamp_s, input.now_s);
+      recent_returns_.record(static_returns_robot_m_, T_memory_robot, input.scan->stamp_s, input.now_s);
     }
+    diag.memory_in_odometry_frame = has_odometry;
+    diag.remembered_returns = recent_returns_.size();
     // Turning in place swings the corners round: the yaw rate towards a point within
     // their reach is held to what stops short of it, as the forward speed is.
     const double alpha = config_.motion_limits.max_angular_accel_radps2;

@@ -8,7 +8,7 @@
 namespace formation {
 namespace {
 
-// Side of the world grid's cells that hold one remembered return each [m]. A wall's kept
+// Side of the memory frame's grid cells that hold one remembered return each [m]. A wall's kept
 // returns are then at most 2.8 cm apart, so the footprint meets one within 1.4 cm of where
 // it meets the wall: at the corners' 0.36 m radius 2.2 degrees of turn, inside the turn
 // check's 3-degree margin. And a robot standing still keeps a wall once, not once a scan.
@@ -29,17 +29,22 @@ bool covered_by(const LaserScan& scan, const Eigen::Vector2d& p_robot_m) {
 
 RecentReturns::RecentReturns(double memory_s, double radius_m) : memory_s_(memory_s), radius_m_(radius_m) {}
 
-void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_world_robot, double now_s,
+void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_robot, double now_s,
                                   std::vector<Eigen::Vector2d>* points_robot_m) const {
   for (const Entry& entry : entries_) {
     if (now_s - entry.stamp_s > memory_s_) continue;
-    const Eigen::Vector2d p_robot = T_world_robot.inverse_transform_point(entry.point_world_m);
+    const Eigen::Vector2d p_robot = T_memory_robot.inverse_transform_point(entry.point_memory_m);
     if (p_robot.norm() > radius_m_ || covered_by(scan, p_robot)) continue;
     points_robot_m->push_back(p_robot);
   }
 }
 
-void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, const Pose2& T_world_robot,
+void RecentReturns::clear() {
+  entries_.clear();
+  any_recorded_ = false;
+}
+
+void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, const Pose2& T_memory_robot,
                            double scan_stamp_s, double now_s) {
   if (!(memory_s_ > 0.0)) return;
   incoming_.clear();
@@ -47,13 +52,13 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
     any_recorded_ = true;
     last_stamp_s_ = scan_stamp_s;
     for (const Eigen::Vector2d& p_robot : returns_robot_m) {
-      const Eigen::Vector2d p_world = T_world_robot.transform_point(p_robot);
+      const Eigen::Vector2d p_memory = T_memory_robot.transform_point(p_robot);
       // Cells are indexed in 32 bits a side: 2 cm cells reach 40 000 km from the origin.
-      const Eigen::Vector2d cell = (p_world / kCell_m).array().floor();
+      const Eigen::Vector2d cell = (p_memory / kCell_m).array().floor();
       if (!(cell.cwiseAbs().maxCoeff() < 2e9)) continue;
       const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.x()))} << 32) |
                                 static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.y()));
-      incoming_.push_back(Entry{key, p_world, scan_stamp_s});
+      incoming_.push_back(Entry{key, p_memory, scan_stamp_s});
     }
     // One per cell: of this scan's returns in a cell the last in beam order.
     std::stable_sort(incoming_.begin(), incoming_.end(), [](const Entry& a, const Entry& b) { return a.cell < b.cell; });
@@ -65,7 +70,7 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
   // Merge with what is remembered, this scan's return winning a shared cell, and forget
   // what is too old or too far.
   const auto keep = [&](const Entry& entry) {
-    return now_s - entry.stamp_s <= memory_s_ && (entry.point_world_m - T_world_robot.translation_m).norm() <= radius_m_;
+    return now_s - entry.stamp_s <= memory_s_ && (entry.point_memory_m - T_memory_robot.translation_m).norm() <= radius_m_;
   };
   merged_.clear();
   std::size_t i = 0, j = 0;

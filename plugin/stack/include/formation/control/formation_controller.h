@@ -22,6 +22,12 @@ struct ControlInput {
   double now_s = 0.0;
   /// The robot's own state (world frame), from its localisation.
   RobotState own;
+  /// The robot's pose in its odometry frame (the fixed frame of its own dead reckoning,
+  /// m and rad: smooth from cycle to cycle, drifting over a run), or nullopt when it has
+  /// none. When given and finite, the braking limit's memory of returns (RecentReturns) is
+  /// kept in this frame, so that the localisation's noise does not move the walls it
+  /// remembers from one cycle to the next; otherwise in the world frame of `own`.
+  std::optional<Pose2> T_odom_robot;
   /// The robot's newest laser scan, or null when none has arrived yet.
   const LaserScan* scan = nullptr;
   /// team[k]: the last state received from robot k (its own stamp says how old it is), or
@@ -97,6 +103,11 @@ class FormationController {
   std::vector<Eigen::Vector2d> static_returns_robot_m_;  // the scan's returns off those zones
   MotionGenerator motion_;
   RecentReturns recent_returns_;
+  // The frame the memory's returns are in, and the robot's pose in it when last used.
+  enum class MemoryFrame { kNone, kOdometry, kWorld };
+  MemoryFrame memory_frame_ = MemoryFrame::kNone;
+  Pose2 T_memory_robot_last_;
+  double memory_pose_last_s_ = 0.0;
   std::optional<double> last_cycle_s_;
   bool has_torsional_link_ = false;
   std::vector<std::optional<LinkEndpoint>> endpoints_;
