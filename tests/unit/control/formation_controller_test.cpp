@@ -428,12 +428,12 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
 // was, so the free turn is the one without the error (narrow passage, seed 274: the free
 // turn jumped by up to 26 degrees from cycle to cycle beside a wall behind the laser).
 // A jump in the odometry frame faster than the robot can move (a reset), and a change of
-// frame, forget what is remembered.
+// frame (odometry that starts, or stops being finite), forget what is remembered.
 TEST(BrakingLimit, RemembersInTheOdometryFrameAndForgetsWhenItJumps) {
   harness::LaserSpec laser;
   laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
   const FormationConfig config = triangle_config();
-  enum class Odometry { kNone, kTrue, kJumps, kStarts };
+  enum class Odometry { kNone, kTrue, kJumps, kStarts, kGoesBad };
   const auto free_turn_left = [&](const Eigen::Vector2d& localisation_error_m, Odometry odometry) {
     auto team = team_at_rest(config, Pose2{}, 1.0);
     const Eigen::Vector2d p = team[2]->T_world_robot.translation_m;
@@ -453,6 +453,7 @@ TEST(BrakingLimit, RemembersInTheOdometryFrameAndForgetsWhenItJumps) {
     input = input_for(2, team, &after, 2.0);
     if (odometry == Odometry::kTrue || odometry == Odometry::kStarts) input.T_odom_robot = T_world_robot_true;
     if (odometry == Odometry::kJumps) input.T_odom_robot = Pose2{};  // reset to its origin, 1.5 m away
+    if (odometry == Odometry::kGoesBad) input.T_odom_robot = Pose2{{std::nan(""), 0.0}, 0.0};
     controller.step(input, &out);
     EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
     return out.diagnostics.free_turn_left_rad;
@@ -465,6 +466,7 @@ TEST(BrakingLimit, RemembersInTheOdometryFrameAndForgetsWhenItJumps) {
   EXPECT_EQ(free_turn_left(error, Odometry::kTrue), without_error_rad);
   EXPECT_EQ(free_turn_left(none, Odometry::kJumps), std::numeric_limits<double>::infinity());
   EXPECT_EQ(free_turn_left(none, Odometry::kStarts), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(free_turn_left(none, Odometry::kGoesBad), std::numeric_limits<double>::infinity());
 }
 
 TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
