@@ -308,7 +308,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // localisation's noise (1 cm at the default levels) does not move remembered walls
     // from cycle to cycle: beside a wall behind the laser's view, the free turn computed
     // from them jumped by up to 26 degrees between cycles, and a follower turned in those
-    // bursts (narrow passage). A change of frame, or a jump in it faster than the robot
+    // bursts (narrow passage, seed 274, with the funnel's walls pushing only across the
+    // way). A change of frame, or a jump in it faster than the robot
     // can move (an odometry reset, a relocalisation), forgets what the memory holds.
     const bool has_odometry = input.T_odom_robot.has_value() && input.T_odom_robot->is_finite();
     const MemoryFrame frame = has_odometry ? MemoryFrame::kOdometry : MemoryFrame::kWorld;

@@ -36,9 +36,8 @@ class RecentReturns {
                      std::vector<Eigen::Vector2d>* points_robot_m) const;
 
   /// Remembers `returns_robot_m` (robot frame at T_memory_robot, the robot's pose in the
-  /// memory's frame, m) as seen at `scan_stamp_s`
-  /// [s] and forgets returns older than memory_s before `now_s` or farther than radius_m
-  /// from the robot. A scan whose stamp is not newer than the last one recorded is not
+  /// memory's frame, m) as seen at `scan_stamp_s` [s] and forgets returns older than
+  /// memory_s before `now_s` or farther than radius_m from the robot. A scan whose stamp is not newer than the last one recorded is not
   /// recorded again (a repeated scan would be placed by the robot's newer pose).
   void record(const std::vector<Eigen::Vector2d>& returns_robot_m, const Pose2& T_memory_robot, double scan_stamp_s,
               double now_s);
