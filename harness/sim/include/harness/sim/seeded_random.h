@@ -15,7 +15,14 @@ inline std::mt19937_64 component_generator(std::uint64_t run_seed, std::uint64_t
 }
 
 /// Component numbers, so two components never share a generator.
-enum class Component : std::uint64_t { kLaser = 1, kLocalisation = 2, kRadio = 3, kPeople = 4, kFaults = 5, kOdometry = 6 };
+enum class Component : std::uint64_t {
+  kLaser = 1,
+  kLocalisation = 2,
+  kRadio = 3,
+  kPeople = 4,
+  kFaults = 5,
+  kOdometry = 6,
+};
 
 inline std::uint64_t component_id(Component kind, std::uint64_t index) {
   return (static_cast<std::uint64_t>(kind) << 32) | index;

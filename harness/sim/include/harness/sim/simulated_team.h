@@ -28,8 +28,8 @@ struct TeamModels {
   double robot_width_m = 0.50;
 };
 
-/// The simulated robots of one run: bodies, lasers, odometry, localisation and the radio between
-/// them, each component with its own generator from the run's seed. One control cycle is
+/// The simulated robots of one run: bodies, lasers, odometry, localisation and the radio
+/// between them, each component with its own generator from the run's seed. One control cycle is
 /// localise_and_exchange(), then scan() and command() per robot; between cycles,
 /// physics_step(). The harness's runner and the simulator benchmark both drive it.
 class SimulatedTeam {
