@@ -1,5 +1,5 @@
 # Helpers shared by tests and benchmarks.
-add_library(formation_test_support STATIC support/random_buildings.cpp)
+add_library(formation_test_support STATIC support/random_buildings.cpp support/free_map.cpp)
 target_include_directories(formation_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(formation_test_support PUBLIC formation::stack)
 

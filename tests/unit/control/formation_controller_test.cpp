@@ -47,6 +47,21 @@ LaserScan empty_scan(double stamp_s) {
   return harness::SegmentWorld({}).scan(Pose2{}, harness::LaserSpec{}, stamp_s);
 }
 
+// The scenarios' laser: 180 degrees, 0.16 m ahead of the robot's centre.
+harness::LaserSpec forward_laser() {
+  harness::LaserSpec laser;
+  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  return laser;
+}
+
+// A wall 2 cm beside the left front of a robot at `p_world_m` heading along world x: from
+// 0.1 to 0.3 m ahead of its centre, 0.27 m to its left.
+harness::SegmentWorld wall_beside_left_front(const Eigen::Vector2d& p_world_m) {
+  const Eigen::Vector2d from = p_world_m + Eigen::Vector2d(0.1, 0.27);
+  const Eigen::Vector2d to = p_world_m + Eigen::Vector2d(0.3, 0.27);
+  return harness::SegmentWorld({{from, to}});
+}
+
 ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotState>>& team,
                        const LaserScan* scan, double now_s) {
   ControlInput input;
@@ -393,14 +408,12 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
 // corner meets its nearest seen point, robot frame (-0.27, 0.16), after 4.7 degrees);
 // forgotten (no memory), the robot would swing round freely.
 TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) {
-  harness::LaserSpec laser;
-  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  const harness::LaserSpec laser = forward_laser();
   const auto free_turn_left_after_turning_away = [&](double memory_s) {
     FormationConfig config = triangle_config();
     config.controller.return_memory_s = memory_s;
     auto team = team_at_rest(config, Pose2{}, 1.0);
-    const Eigen::Vector2d p = team[2]->T_world_robot.translation_m;
-    const harness::SegmentWorld world({{{p.x() + 0.1, p.y() + 0.27}, {p.x() + 0.3, p.y() + 0.27}}});
+    const harness::SegmentWorld world = wall_beside_left_front(team[2]->T_world_robot.translation_m);
     FormationController controller(config, 2);
     ControlOutput out;
     const LaserScan before = world.scan(team[2]->T_world_robot, laser, 1.0);
@@ -420,8 +433,6 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
   EXPECT_EQ(free_turn_left_after_turning_away(0.0), std::numeric_limits<double>::infinity());
 }
 
-// The same place, but what the laser saw there was a teammate, which the radio then puts
-// far away: returns on a teammate's zone are not remembered, so nothing holds the turn.
 // The same wall, seen, then out of view once the robot has turned away, and the robot's
 // localisation off by 3 cm in the second cycle (its noise): kept in the world frame, the
 // remembered wall moves with that error; kept in the odometry frame, it stays where it
@@ -430,14 +441,12 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
 // A jump in the odometry frame faster than the robot can move (a reset), and a change of
 // frame (odometry that starts, or stops being finite), forget what is remembered.
 TEST(BrakingLimit, RemembersInTheOdometryFrameAndForgetsWhenItJumps) {
-  harness::LaserSpec laser;
-  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  const harness::LaserSpec laser = forward_laser();
   const FormationConfig config = triangle_config();
   enum class Odometry { kNone, kTrue, kJumps, kStarts, kGoesBad };
   const auto free_turn_left = [&](const Eigen::Vector2d& localisation_error_m, Odometry odometry) {
     auto team = team_at_rest(config, Pose2{}, 1.0);
-    const Eigen::Vector2d p = team[2]->T_world_robot.translation_m;
-    const harness::SegmentWorld world({{{p.x() + 0.1, p.y() + 0.27}, {p.x() + 0.3, p.y() + 0.27}}});
+    const harness::SegmentWorld world = wall_beside_left_front(team[2]->T_world_robot.translation_m);
     FormationController controller(config, 2);
     ControlOutput out;
     const LaserScan before = world.scan(team[2]->T_world_robot, laser, 1.0);
@@ -469,9 +478,10 @@ TEST(BrakingLimit, RemembersInTheOdometryFrameAndForgetsWhenItJumps) {
   EXPECT_EQ(free_turn_left(none, Odometry::kGoesBad), std::numeric_limits<double>::infinity());
 }
 
+// The same place, but what the laser saw there was a teammate, which the radio then puts
+// far away: returns on a teammate's zone are not remembered, so nothing holds the turn.
 TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
-  harness::LaserSpec laser;
-  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  const harness::LaserSpec laser = forward_laser();
   const FormationConfig config = triangle_config();
   auto team = team_at_rest(config, Pose2{}, 1.0);
   // The left follower's footprint (0.51 x 0.50) just beside the right one's left front,

@@ -6,16 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "free_map.h"
+
 namespace harness {
 namespace {
 
 // A 4 m x 4 m map of 0.05 m cells with one wall a cell thin: x in [2, 2.05), y in [1, 3).
 formation::OccupancyMap map_with_a_thin_wall() {
-  formation::OccupancyMap map;
-  map.geometry.resolution_m = 0.05;
-  map.geometry.width = 80;
-  map.geometry.height = 80;
-  map.cells.assign(map.geometry.cell_count(), formation::CellOccupancy::kFree);
+  formation::OccupancyMap map = formation::testing::free_map(80, 80, 0.05);
   for (int y = 20; y < 60; ++y) map.cells[map.geometry.linear({40, y})] = formation::CellOccupancy::kOccupied;
   return map;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "formation/common/angle.h"
+#include "free_map.h"
 #include "harness/sim/diff_drive_robot.h"
 #include "harness/sim/odometry.h"
 #include "harness/sim/radio.h"
@@ -15,11 +16,7 @@ namespace {
 
 // A 10 m x 10 m room of 0.05 m cells with walls on its border.
 formation::OccupancyMap box_room() {
-  formation::OccupancyMap map;
-  map.geometry.origin_world_m = {-5.0, -5.0};
-  map.geometry.resolution_m = 0.05;
-  map.geometry.width = map.geometry.height = 200;
-  map.cells.assign(40000, formation::CellOccupancy::kFree);
+  formation::OccupancyMap map = formation::testing::free_map(200, 200, 0.05, {-5.0, -5.0});
   for (int k = 0; k < 200; ++k) {
     for (const formation::CellIndex c : {formation::CellIndex{k, 0}, formation::CellIndex{k, 199},
                                          formation::CellIndex{0, k}, formation::CellIndex{199, k}}) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "formation/planning/grid_traversal.h"
+#include "free_map.h"
 #include "harness/sim/grid_world.h"
 #include "harness/sim/oriented_box.h"
 #include "harness/sim/walking_person.h"
@@ -15,10 +16,7 @@ namespace {
 
 // A 20 x 20 map of 0.1 m cells at the origin, with a wall in column 15 (x in [1.5, 1.6)).
 formation::OccupancyMap room() {
-  formation::OccupancyMap map;
-  map.geometry.resolution_m = 0.1;
-  map.geometry.width = map.geometry.height = 20;
-  map.cells.assign(400, formation::CellOccupancy::kFree);
+  formation::OccupancyMap map = formation::testing::free_map(20, 20, 0.1);
   for (int y = 0; y < 20; ++y) map.cells[map.geometry.linear({15, y})] = formation::CellOccupancy::kOccupied;
   map.cells[map.geometry.linear({3, 3})] = formation::CellOccupancy::kUnknown;  // unknown is free
   return map;
@@ -45,12 +43,7 @@ TEST(GridWorld, RaysHitTheFirstOccupiedCellsBoundaryExactly) {
 
 // A 90 x 70 map of 0.05 m cells with random blocks, some cells unknown.
 formation::OccupancyMap random_blocks(unsigned seed) {
-  formation::OccupancyMap map;
-  map.geometry.origin_world_m = {-1.0, 0.5};
-  map.geometry.resolution_m = 0.05;
-  map.geometry.width = 90;
-  map.geometry.height = 70;
-  map.cells.assign(90 * 70, formation::CellOccupancy::kFree);
+  formation::OccupancyMap map = formation::testing::free_map(90, 70, 0.05, {-1.0, 0.5});
   std::mt19937 random(seed);
   std::uniform_int_distribution<int> x(0, 89), y(0, 69), size(1, 12);
   for (int block = 0; block < 14; ++block) {

@@ -6,16 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "free_map.h"
+
 namespace harness {
 namespace {
 
 // A 10 m x 4 m map of 0.05 m cells: an L of walls, and a 1-cell-thin wall at x = 5.
 formation::OccupancyMap map_with_walls() {
-  formation::OccupancyMap map;
-  map.geometry.resolution_m = 0.05;
-  map.geometry.width = 200;
-  map.geometry.height = 80;
-  map.cells.assign(map.geometry.cell_count(), formation::CellOccupancy::kFree);
+  formation::OccupancyMap map = formation::testing::free_map(200, 80, 0.05);
   const auto set = [&](int x, int y) { map.cells[map.geometry.linear({x, y})] = formation::CellOccupancy::kOccupied; };
   for (int x = 0; x < 200; ++x) set(x, 0);   // floor wall, y in [0, 0.05)
   for (int y = 0; y < 80; ++y) set(0, y);    // left wall

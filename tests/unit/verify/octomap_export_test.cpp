@@ -6,16 +6,16 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
 #include <octomap/OcTree.h>
+
+#include "free_map.h"
 
 namespace harness {
 namespace {
 
 TEST(OctomapExport, WallsAreOccupiedUpToTheirHeightAndNothingElse) {
-  formation::OccupancyMap map;
-  map.geometry.resolution_m = 0.1;
-  map.geometry.width = map.geometry.height = 10;
-  map.cells.assign(100, formation::CellOccupancy::kFree);
+  formation::OccupancyMap map = formation::testing::free_map(10, 10, 0.1);
   for (int y = 0; y < 10; ++y) map.cells[map.geometry.linear({4, y})] = formation::CellOccupancy::kOccupied;
   map.cells[map.geometry.linear({1, 1})] = formation::CellOccupancy::kUnknown;
   const std::string path = (std::filesystem::temp_directory_path() / ("env_" + std::to_string(::getpid()) + ".bt")).string();
