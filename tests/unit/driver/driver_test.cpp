@@ -215,8 +215,8 @@ TEST(DriverCore, TheMemoryUsesTheOutputDevicesOdometryWhileItIsFresh) {
     return in_odometry;
   };
   const std::vector<bool> with = memory_frames(block("left"));
-  EXPECT_TRUE(with[0] && with[9] && with[19]);  // the last pose, 0.9 s before, is fresh
-  EXPECT_FALSE(with[20] || with[29]);          // older than 1 s
+  EXPECT_TRUE(with[0] && with[9] && with[18]);  // at 1.8 s the last pose, 0.9 s old, is fresh
+  EXPECT_FALSE(with[20] || with[29]);          // from 2.0 s, older than 1 s
   const std::vector<bool> without = memory_frames(block("left", {{"odometry", {"none"}}}));
   EXPECT_FALSE(without[0] || without[9]);
 }
