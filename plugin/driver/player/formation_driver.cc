@@ -47,10 +47,6 @@ class PlayerCfgSource : public formation::driver::CfgSource {
 
 PlayerPose2d to_pose(const player_pose2d_t& p) { return {p.px, p.py, p.pa}; }
 
-bool same_device(const player_devaddr_t& a, const player_devaddr_t& b) {
-  return a.host == b.host && a.robot == b.robot && a.interf == b.interf && a.index == b.index;
-}
-
 class FormationDriver : public ThreadedDriver {
  public:
   FormationDriver(ConfigFile* cf, int section);
@@ -219,7 +215,7 @@ int FormationDriver::ProcessMessage(QueuePointer& resp_queue, player_msghdr* hdr
     const auto* state = static_cast<player_position2d_data_t*>(data);
     core_->on_own_state(hdr->timestamp, to_pose(state->pos), to_pose(state->vel));
     // One device as both input and output: its pose is the odometry too.
-    if (same_device(input_addr_, output_addr_)) core_->on_odometry(hdr->timestamp, to_pose(state->pos));
+    if (Device::MatchDeviceAddress(input_addr_, output_addr_)) core_->on_odometry(hdr->timestamp, to_pose(state->pos));
     // Our own position2d carries the robot's state, so teammates and clients see it.
     player_position2d_data_t out = *state;
     Publish(position_addr_, PLAYER_MSGTYPE_DATA, PLAYER_POSITION2D_DATA_STATE, &out, sizeof out, &hdr->timestamp);

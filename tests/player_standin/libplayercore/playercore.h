@@ -144,6 +144,7 @@ class ConfigFile {
 
 class Device {
  public:
+  static bool MatchDeviceAddress(player_devaddr_t addr1, player_devaddr_t addr2);
   int Subscribe(QueuePointer& sub_queue);
   int Unsubscribe(QueuePointer& sub_queue);
   void PutMsg(QueuePointer& resp_queue, uint8_t type, uint8_t subtype, void* src, size_t deprecated, double* timestamp);
