@@ -76,7 +76,7 @@ TEST(NarrowPassage, AngularPerturbationsConcentrateInTheZone) {
 }
 TEST(NarrowPassage, ReachesTheGoal) { EXPECT_TRUE(holds("narrow_passage", "goal_reached")); }
 TEST(NarrowPassage, DISABLED_FollowersStayStillAtTheStart) { EXPECT_TRUE(holds("narrow_passage", "still_at_start")); }
-TEST(NarrowPassage, DISABLED_RobotsPassOneAtATime) { EXPECT_TRUE(holds("narrow_passage", "one_at_a_time:narrow zone")); }
+TEST(NarrowPassage, RobotsPassOneAtATime) { EXPECT_TRUE(holds("narrow_passage", "one_at_a_time:narrow zone")); }
 TEST(NarrowPassage, DISABLED_SecondFollowerSlowsAndTheLeaderToo) {
   EXPECT_TRUE(holds("narrow_passage", "second_follower_slows"));
   EXPECT_TRUE(holds("narrow_passage", "slow_down_reaches_leader"));

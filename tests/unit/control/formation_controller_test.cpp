@@ -405,8 +405,7 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
 // A wall 2 cm beside the robot's left front, seen, then out of the laser's view once the
 // robot has turned a quarter to the right: behind the sensor's line, within reach of the
 // rear left corner. Remembered, it holds a turn back to the left to a few degrees (the
-// corner meets its nearest seen point, robot frame (-0.27, 0.16), after 4.7 degrees, and
-// its bearing reaches the seen points up to 1.5 cm beyond the corners' circle sooner);
+// corner meets its nearest seen point, robot frame (-0.27, 0.16), after 4.7 degrees);
 // forgotten (no memory), the robot would swing round freely.
 TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) {
   const harness::LaserSpec laser = forward_laser();
@@ -429,7 +428,7 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
     return out.diagnostics.free_turn_left_rad;
   };
   const double remembered_rad = free_turn_left_after_turning_away(3.0);
-  EXPECT_GT(remembered_rad, 0.0);
+  EXPECT_GT(remembered_rad, deg_to_rad(2.0));
   EXPECT_LE(remembered_rad, deg_to_rad(4.7));
   EXPECT_EQ(free_turn_left_after_turning_away(0.0), std::numeric_limits<double>::infinity());
 }

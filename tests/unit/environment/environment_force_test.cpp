@@ -97,40 +97,17 @@ TEST(EnvironmentForce, BeyondItsEndAFunnelWallGuidesTowardsTheLeaderAsInsideItsZ
 // seen part runs on ahead of it, away from the leader behind it (beyond the door). The
 // wall's near end is not between the robot and the leader, so the wall pushes the robot off
 // its line but does not guide it along the wall, away from the door.
-// A wall the robot is past in the leader's direction (the leader behind, the wall's near
-// end too) neither guides it nor pushes it back along the way: Fr keeps only its part
-// across the leader's heading.
-TEST(EnvironmentForce, BeyondItsEndAWallLeadingAwayFromTheLeaderDoesNotGuideAndPushesOnlyAcross) {
+TEST(EnvironmentForce, BeyondItsEndAWallLeadingAwayFromTheLeaderDoesNotGuide) {
   const EnvironmentForceOptions options = unbounded();
   EnvironmentForce force;
-  const double d2 = 0.4 * 0.4 + 0.6 * 0.6;
-  const double magnitude_N = options.repulsion_gain_Nm2 / d2;
-  // The leader heads along -x, away past the wall's near end: Fr (0, -k/d^2) is across it
-  // and stays whole.
-  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{-2.0, 0.3}, M_PI}, options, &force);
+  const LeaderView leader{{-2.0, 0.3}, M_PI / 2.0};  // heading across the wall: no corridor exception
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, leader, options, &force);
   ASSERT_EQ(force.influential.size(), 1u);
   ASSERT_TRUE(force.influential[0].from_endpoint);
-  EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
-  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -magnitude_N)).norm(), 0.0, 1e-9);
-  // Heading 30 degrees off -x: of Fr only the part across the heading is left,
-  // k/d^2 cos(30 deg), perpendicular to the heading.
-  const double heading_rad = M_PI - deg_to_rad(30.0);
-  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{-2.0, 0.3}, heading_rad}, options, &force);
-  ASSERT_EQ(force.influential.size(), 1u);
   EXPECT_FALSE(force.influential[0].corridor_exception);
   EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
-  const Eigen::Vector2d heading(std::cos(heading_rad), std::sin(heading_rad));
-  EXPECT_NEAR(force.total_robot_N.dot(heading), 0.0, 1e-9);
-  EXPECT_NEAR(force.total_robot_N.norm(), magnitude_N * std::cos(deg_to_rad(30.0)), 1e-9);
-  EXPECT_LT(force.total_robot_N.y(), 0.0);  // still off the wall
-  // Heading across the wall (no corridor exception): nothing is left of the push.
-  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{-2.0, 0.3}, M_PI / 2.0}, options, &force);
-  ASSERT_EQ(force.influential.size(), 1u);
-  EXPECT_FALSE(force.influential[0].corridor_exception);
-  EXPECT_NEAR(force.total_robot_N.norm(), 0.0, 1e-9);
-  // Without a leader there is no way to judge "past": the whole push.
-  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, std::nullopt, options, &force);
-  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -magnitude_N)).norm(), 0.0, 1e-9);
+  const double d2 = 0.4 * 0.4 + 0.6 * 0.6;
+  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -options.repulsion_gain_Nm2 / d2)).norm(), 0.0, 1e-9);
   // The leader ahead instead, beyond the wall's near end: guided towards it.
   compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{3.0, 0.3}, M_PI / 2.0}, options, &force);
   ASSERT_EQ(force.influential.size(), 1u);

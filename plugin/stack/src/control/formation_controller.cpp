@@ -23,12 +23,6 @@ constexpr double kArcStep_m = 0.02;
 constexpr double kTurnHorizon_rad = M_PI / 2.0;
 constexpr double kTurnStep_rad = M_PI / 180.0;
 constexpr double kTurnMargin_rad = 3.0 * M_PI / 180.0;
-// How far beyond the corners' circle a point still stops a turn in place, once a corner's
-// bearing reaches it [m]: above the laser's 1 cm noise. Beside the narrow passage's zone
-// corner, the nearest map pixel lay 2 to 3 mm inside the 0.357 m circle; the laser, with
-// its noise, rarely put a return there, and in 5 seeds of 1000 the right follower turning
-// on the spot swung its corner into it.
-constexpr double kTurnBeyondCorners_m = 0.015;
 
 // How far beyond what the robot can drive between two cycles its pose in the memory's
 // frame may move before the memory counts it as a jump of the frame and forgets [m, rad]:
@@ -350,10 +344,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // Turning in place swings the corners round: the yaw rate towards a point within
     // their reach is held to what stops short of it, as the forward speed is.
     const double alpha = config_.motion_limits.max_angular_accel_radps2;
-    diag.free_turn_left_rad = free_turn_angle_rad(obstacles_.points_robot_m, 1.0, footprint, kTurnHorizon_rad,
-                                                  kTurnStep_rad, kTurnBeyondCorners_m);
-    diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad,
-                                                   kTurnStep_rad, kTurnBeyondCorners_m);
+    diag.free_turn_left_rad = free_turn_angle_rad(obstacles_.points_robot_m, 1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
+    diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
     caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, period_s);
     caps.max_right_radps = stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, period_s);
     const auto speed_within = [&](double free_m) {

@@ -80,18 +80,12 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
       // Ft only when the segment's near end lies between the robot and the leader along
       // the line: a funnel's wall leading on towards the leader, not one the robot is past
       // in the leader's direction, which would guide it away past the end of the wall.
-      // A wall the robot is past pushes it only across the leader's heading: its push
-      // back along the way held followers at the narrow passage's mouth, turned away from
-      // the zone.
       if (leader) {
         const double t_robot_m = -segment.start_m.dot(ut_line);  // the robot's projection, from start
         const double t_leader_m = (leader->p_robot_m - segment.start_m).dot(ut_line);
         const double length_m = segment.length_m();
         if ((t_robot_m < 0.0 && t_leader_m > 0.0) || (t_robot_m > length_m && t_leader_m < length_m)) {
           add_tangential(ut_line, magnitude_N, *leader, options, &force);
-        } else {
-          const Eigen::Vector2d leader_heading(std::cos(leader->heading_robot_rad), std::sin(leader->heading_robot_rad));
-          force.repulsive_robot_N -= force.repulsive_robot_N.dot(leader_heading) * leader_heading;
         }
       }
       sum += bounded_segment_force(options, &force);

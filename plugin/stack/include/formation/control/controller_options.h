@@ -50,13 +50,11 @@ struct ControllerOptions {
   /// and a control period, then braking at a (two followers closing head-on each braked
   /// for a still obstacle). The yaw rate is held likewise, at the angular acceleration
   /// limit, to what stops a turn in place 3 degrees before a corner meets one of those
-  /// points, or reaches the bearing of one up to 1.5 cm beyond the corners' circle
-  /// (free_turn_angle_rad: a zone corner's pixel a few millimetres inside the circle, which
-  /// the 1 cm laser noise rarely showed there, was hit in 5 seeds of 1000). And a robot
-  /// faster than a T does not turn onto a new arc it could not stop on from v - a T, the
-  /// least speed it can have next cycle, while the arc it is on is longer: it holds its
-  /// curvature (with 200 ms radio and drifting estimates, followers at 0.6 m/s turned
-  /// towards a teammate their laser showed 0.7 m away). The structure's forces alone let a follower pulled by its leader ram a
+  /// points (free_turn_angle_rad). And a robot faster than a T does not turn onto a new
+  /// arc it could not stop on from v - a T, the least speed it can have next cycle, while
+  /// the arc it is on is longer: it holds its curvature (with 200 ms radio and drifting
+  /// estimates, followers at 0.6 m/s turned towards a teammate their laser showed 0.7 m
+  /// away). The structure's forces alone let a follower pulled by its leader ram a
   /// teammate that had stopped in a narrow passage; with the straight strip alone, a robot
   /// turning towards a wall closed on it faster than it could brake; without T, a 300 ms
   /// cycle covered 0.12 m unbraked at 0.4 m/s; without the teammates, five robots in the

@@ -36,12 +36,6 @@ struct EnvironmentForceOptions {
   /// the formation stopped in front of it in 1000 seeds of 1000; with it, 670 passed and 4
   /// collided. With it also for a wall the robot is past, 908 passed and 10 collided, and a
   /// follower that had turned away from a door in a cross wall was held against the wall.)
-  /// A wall whose near end the robot is past in the leader's direction pushes it only
-  /// across the leader's heading: the part of Fr along the heading is dropped. (Pushed back
-  /// along the way by the funnel's walls, the follower at the narrow passage's mouth turned
-  /// away from the zone and stopped stuck in 51 seeds of 1000; pushed only across, and with
-  /// the turn check of ControllerOptions::braking_limit stopping short of points just
-  /// beyond the corners' circle, in 15.)
   bool endpoint_repulsion = true;
   /// ... for segments whose line lies within this angle of the robot's heading [rad], in
   /// [0, pi/2]: a wall beside the robot whose seen part begins ahead of its centre (the
@@ -111,10 +105,8 @@ bool in_influence_zone(const LineSegment& segment_robot, double margin_m);
 /// not contain the robot still acts on it when the line lies within endpoint_max_angle_rad
 /// of the robot's heading: Fr off its line, with d the distance to the segment's nearer
 /// end, and Ft along it as above when that end lies between the robot and the leader's
-/// projection on the line; when it does not (the robot is past the wall in the leader's
-/// direction, a leader given), Fr keeps only its part across the leader's heading. It is
-/// listed in `influential` with from_endpoint set and counted in outside_influence_zone.
-/// `out` is overwritten; its storage is reused.
+/// projection on the line; it is listed in `influential` with from_endpoint set and
+/// counted in outside_influence_zone. `out` is overwritten; its storage is reused.
 void compute_environment_force(const std::vector<LineSegment>& segments_robot,
                                const std::optional<LeaderView>& leader,
                                const EnvironmentForceOptions& options, EnvironmentForce* out);
