@@ -5,6 +5,7 @@ add_library(formation_stack SHARED
   src/control/control_diagnostics.cpp
   src/control/formation_controller.cpp
   src/control/free_arc.cpp
+  src/control/held_scan.cpp
   src/control/recent_returns.cpp
   src/control/leader_attraction.cpp
   src/control/straight_line_attraction.cpp

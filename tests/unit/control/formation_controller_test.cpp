@@ -505,6 +505,51 @@ TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
   EXPECT_EQ(out.diagnostics.free_turn_left_rad, std::numeric_limits<double>::infinity());
 }
 
+// A lost scan leaves the robot with the one before: that scan's walls are placed by the
+// way the robot has gone since (HeldScan), in its odometry frame or, without odometry, in
+// the world frame. A follower 0.8 m short of a wall drives 0.3 m on while no new scan
+// comes: its braking limit and its environment force see the wall 0.5 m off, as a new
+// scan would show it, not still 0.8 m off (harsh levels, default experiment, seed 273:
+// five scans lost in a row, and the right follower met a wall at 0.7 m/s).
+TEST(BrakingLimit, AHeldScanIsPlacedByTheWayTheRobotWentSince) {
+  const FormationConfig config = triangle_config();
+  const harness::LaserSpec laser = forward_laser();
+  for (const bool odometry : {true, false}) {
+    SCOPED_TRACE(odometry ? "odometry frame" : "world frame");
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    const Pose2 T_world_start = team[1]->T_world_robot;
+    const double front = T_world_start.translation_m.x() + 0.255 + 0.8;
+    const harness::SegmentWorld world({{{front, T_world_start.translation_m.y() - 0.6},
+                                        {front, T_world_start.translation_m.y() + 0.6}}});
+    const LaserScan held = world.scan(T_world_start, laser, 1.0);
+    FormationController controller(config, 1);
+    ControlOutput out;
+    ControlInput input = input_for(1, team, &held, 1.0);
+    if (odometry) input.T_odom_robot = Pose2{{10.0, -4.0}, 0.5};  // any fixed frame
+    controller.step(input, &out);
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 0.8, 0.02);
+
+    for (auto& state : team) state->stamp_s = 1.1;
+    team[1]->T_world_robot.translation_m.x() += 0.3;
+    input = input_for(1, team, &held, 1.1);
+    if (odometry) input.T_odom_robot = Pose2{{10.0, -4.0}, 0.5}.compose(Pose2{{0.3, 0.0}, 0.0});
+    controller.step(input, &out);
+    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 0.5, 0.02);
+
+    // What a new scan from there shows: the same free distance and wall force.
+    FormationController fresh_controller(config, 1);
+    ControlOutput fresh;
+    const LaserScan fresh_scan = world.scan(team[1]->T_world_robot, laser, 1.1);
+    fresh_controller.step(input_for(1, team, &fresh_scan, 1.1), &fresh);
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, fresh.diagnostics.free_distance_ahead_m, 0.02);
+    EXPECT_GT(fresh.diagnostics.environment_world_N.norm(), 1.0);
+    EXPECT_NEAR((out.diagnostics.environment_world_N - fresh.diagnostics.environment_world_N).norm(), 0.0,
+                0.05 * fresh.diagnostics.environment_world_N.norm());
+  }
+}
+
 // The leader brakes for what its own scan shows: pulled by its planner at 20 N towards a
 // wall 0.5 m ahead of its footprint, it never drives faster than stops it short of it.
 TEST(BrakingLimit, TheLeaderBrakesForItsOwnScanToo) {

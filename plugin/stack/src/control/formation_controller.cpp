@@ -117,6 +117,35 @@ bool FormationController::gives_way(const ControlInput& input, const Pose2& T_wo
   return false;
 }
 
+Pose2 FormationController::track_memory_frame(const ControlInput& input) {
+  // The memory's frame is the robot's odometry when it has one, so that the
+  // localisation's noise (1 cm at the default levels) does not move remembered walls from
+  // cycle to cycle: beside a wall behind the laser's view, the free turn computed from
+  // them jumped by up to 26 degrees between cycles, and a follower turned in those bursts
+  // (narrow passage, seed 274, with the funnel's walls pushing only across the way). A
+  // change of frame, or a jump in it faster than the robot can move (an odometry reset, a
+  // relocalisation), forgets what the memory holds and where a held scan was first seen.
+  const bool has_odometry = input.T_odom_robot.has_value() && input.T_odom_robot->is_finite();
+  const MemoryFrame frame = has_odometry ? MemoryFrame::kOdometry : MemoryFrame::kWorld;
+  const Pose2& T_memory_robot = has_odometry ? *input.T_odom_robot : input.own.T_world_robot;
+  bool forget = frame != memory_frame_;
+  if (!forget) {
+    const double elapsed_s = std::max(0.0, input.now_s - memory_pose_last_s_);
+    const double reach_m = config_.motion_limits.max_forward_mps * elapsed_s + kMemoryJump_m;
+    const double turn_rad = config_.motion_limits.max_angular_radps * elapsed_s + kMemoryJump_rad;
+    forget = (T_memory_robot.translation_m - T_memory_robot_last_.translation_m).norm() > reach_m ||
+             std::abs(wrap_angle(T_memory_robot.heading_rad - T_memory_robot_last_.heading_rad)) > turn_rad;
+  }
+  if (forget) {
+    recent_returns_.clear();
+    held_scan_.forget();
+  }
+  memory_frame_ = frame;
+  T_memory_robot_last_ = T_memory_robot;
+  memory_pose_last_s_ = input.now_s;
+  return T_memory_robot;
+}
+
 bool FormationController::is_fresh(const std::optional<RobotState>& state, double now_s) const {
   if (!state || !state->is_finite()) return false;
   // A stamp from the future beyond the timeout means the clocks disagree: as unusable as
@@ -218,6 +247,11 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   compute_structure_force(spec, config_.gains, self_, endpoints_, reference_heading_rad,
                           &diag.structure);
 
+  // The scan this cycle goes by, a held one placed where its returns are now (HeldScan),
+  // and the robot's pose in the frame of the memory of returns; set once no safe stop
+  // ends the cycle early.
+  const LaserScan* scan = nullptr;
+  Pose2 T_memory_robot;
   Eigen::Vector2d total_world_N = diag.structure.total_world_N;
   if (is_leader()) {
     // F_L = G_L + SD_L (eq. 6). A planner that cannot go on stops the leader outright:
@@ -241,7 +275,9 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     }
     diag.damping_world_N = body_damping_force_world(input.own.velocity_world_mps(), config_.gains);
 
-    scan_pipeline_.process(*input.scan, &diag.scan);
+    T_memory_robot = track_memory_frame(input);
+    scan = &held_scan_.place(*input.scan, T_memory_robot);
+    scan_pipeline_.process(*scan, &diag.scan);
     std::optional<LeaderView> leader_view;
     if (leader_fresh) {
       const Pose2& T_world_leader = input.team[spec.leader]->T_world_robot;
@@ -261,8 +297,12 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   SpeedCaps caps;
   // The leader's scan went to its planner; its points are needed here as well. (A leader
   // with no scan has been stopped by its planner already.)
-  if (is_leader() && options.braking_limit && input.scan != nullptr) scan_pipeline_.process(*input.scan, &diag.scan);
-  if (options.braking_limit && (!is_leader() || input.scan != nullptr)) {
+  if (is_leader() && options.braking_limit && input.scan != nullptr) {
+    T_memory_robot = track_memory_frame(input);
+    scan = &held_scan_.place(*input.scan, T_memory_robot);
+    scan_pipeline_.process(*scan, &diag.scan);
+  }
+  if (options.braking_limit && scan != nullptr) {
     const double a = config_.motion_limits.max_linear_accel_mps2;
     // The arcs the robot is on and is about to drive: the motion generator's state, and
     // this cycle's command before the speed cap. The robot turns from one to the other.
@@ -304,42 +344,16 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // Ground the scan no longer shows, beside and behind the robot, is taken from the
     // returns of the last return_memory_s. A return on a teammate's zone is not
     // remembered: the radio places the teammate, and where it was is not where it is.
-    // The memory's frame is the robot's odometry when it has one, so that the
-    // localisation's noise (1 cm at the default levels) does not move remembered walls
-    // from cycle to cycle: beside a wall behind the laser's view, the free turn computed
-    // from them jumped by up to 26 degrees between cycles, and a follower turned in those
-    // bursts (narrow passage, seed 274, with the funnel's walls pushing only across the
-    // way). A change of frame, or a jump in it faster than the robot
-    // can move (an odometry reset, a relocalisation), forgets what the memory holds.
-    const bool has_odometry = input.T_odom_robot.has_value() && input.T_odom_robot->is_finite();
-    const MemoryFrame frame = has_odometry ? MemoryFrame::kOdometry : MemoryFrame::kWorld;
-    const Pose2& T_memory_robot = has_odometry ? *input.T_odom_robot : T_world_robot;
-    if (frame != memory_frame_) {
-      recent_returns_.clear();
-    } else {
-      const double elapsed_s = std::max(0.0, input.now_s - memory_pose_last_s_);
-      const double reach_m = config_.motion_limits.max_forward_mps * elapsed_s + kMemoryJump_m;
-      const double turn_rad = config_.motion_limits.max_angular_radps * elapsed_s + kMemoryJump_rad;
-      if ((T_memory_robot.translation_m - T_memory_robot_last_.translation_m).norm() > reach_m ||
-          std::abs(wrap_angle(T_memory_robot.heading_rad - T_memory_robot_last_.heading_rad)) > turn_rad) {
-        recent_returns_.clear();
-      }
+    recent_returns_.append_unseen(*scan, T_memory_robot, input.now_s, &obstacles_.points_robot_m);
+    static_returns_robot_m_.clear();
+    for (const Eigen::Vector2d& p : diag.scan.kept.points_robot_m) {
+      const bool on_teammate = std::any_of(teammate_zones_.begin(), teammate_zones_.end(), [&](const TeammateZone& zone) {
+        return zone.footprint.covers(zone.T_robot_zone.inverse_transform_point(p));
+      });
+      if (!on_teammate) static_returns_robot_m_.push_back(p);
     }
-    memory_frame_ = frame;
-    T_memory_robot_last_ = T_memory_robot;
-    memory_pose_last_s_ = input.now_s;
-    if (input.scan != nullptr) {
-      recent_returns_.append_unseen(*input.scan, T_memory_robot, input.now_s, &obstacles_.points_robot_m);
-      static_returns_robot_m_.clear();
-      for (const Eigen::Vector2d& p : diag.scan.kept.points_robot_m) {
-        const bool on_teammate = std::any_of(teammate_zones_.begin(), teammate_zones_.end(), [&](const TeammateZone& zone) {
-          return zone.footprint.covers(zone.T_robot_zone.inverse_transform_point(p));
-        });
-        if (!on_teammate) static_returns_robot_m_.push_back(p);
-      }
-      recent_returns_.record(static_returns_robot_m_, T_memory_robot, input.scan->stamp_s, input.now_s);
-    }
-    diag.memory_in_odometry_frame = has_odometry;
+    recent_returns_.record(static_returns_robot_m_, T_memory_robot, input.scan->stamp_s, input.now_s);
+    diag.memory_in_odometry_frame = memory_frame_ == MemoryFrame::kOdometry;
     diag.remembered_returns = recent_returns_.size();
     // Turning in place swings the corners round: the yaw rate towards a point within
     // their reach is held to what stops short of it, as the forward speed is.

@@ -10,6 +10,7 @@
 #include "formation/config/formation_config.h"
 #include "formation/control/control_diagnostics.h"
 #include "formation/control/free_arc.h"
+#include "formation/control/held_scan.h"
 #include "formation/control/recent_returns.h"
 #include "formation/environment/scan_pipeline.h"
 #include "formation/motion/motion_generator.h"
@@ -88,6 +89,10 @@ class FormationController {
   // Whether a fresh follower listed before this one is beside it (ControllerOptions::give_way).
   bool gives_way(const ControlInput& input, const Pose2& T_world_robot) const;
   void brake(SafeStopReason reason, ControlOutput* out);
+  // The robot's pose in the frame of the memory of returns this cycle, which is its
+  // odometry's when given, else the world; on a change or jump of that frame, forgets
+  // the memory and the held scan's first pose.
+  Pose2 track_memory_frame(const ControlInput& input);
 
   FormationConfig config_;
   RobotIndex self_;
@@ -103,6 +108,7 @@ class FormationController {
   std::vector<Eigen::Vector2d> static_returns_robot_m_;  // the scan's returns off those zones
   MotionGenerator motion_;
   RecentReturns recent_returns_;
+  HeldScan held_scan_;
   // The frame the memory's returns are in, and the robot's pose in it when last used.
   enum class MemoryFrame { kNone, kOdometry, kWorld };
   MemoryFrame memory_frame_ = MemoryFrame::kNone;
