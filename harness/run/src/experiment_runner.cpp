@@ -150,9 +150,15 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       for (formation::RobotIndex k = 0; k < n; ++k) {
         formation::LaserScan scan = team.scan(k, now, world, people_now, person_radius);
         faults.add_spurious_readings(&scan);
-        // A lost scan leaves the robot with the last one it received.
+        // A lost scan leaves the robot with the last one it received. The leader's planner
+        // gets none once that is stale, as in the Player driver, and asks to stop; a
+        // follower judges its scan's age itself.
         if (!faults.drop_scan()) delivered_scans[k] = std::move(scan);
         const formation::LaserScan* delivered = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
+        if (k == leader && delivered != nullptr &&
+            !formation::scan_is_fresh(*delivered, now, config.controller)) {
+          delivered = nullptr;
+        }
         formation::ControlInput input;
         input.now_s = now;
         input.own = estimates[k];

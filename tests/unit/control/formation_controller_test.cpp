@@ -686,6 +686,21 @@ TEST(FormationControllerSafety, StaleScanBrakes) {
                              [](ControlInput* in) { in->scan = &old_scan; });
 }
 
+// Fresh within scan_timeout_s (0.5 s) of now either way, the bound included; not a stamp
+// older or from farther in the future, nor one that is not finite.
+TEST(FormationControllerSafety, AScanIsFreshWithinTheTimeoutEitherWay) {
+  ControllerOptions options;
+  options.scan_timeout_s = 0.5;
+  const auto fresh_at = [&](double stamp_s) { return scan_is_fresh(empty_scan(stamp_s), 10.0, options); };
+  EXPECT_TRUE(fresh_at(10.0));
+  EXPECT_TRUE(fresh_at(9.5));
+  EXPECT_TRUE(fresh_at(10.5));
+  EXPECT_FALSE(fresh_at(9.49));
+  EXPECT_FALSE(fresh_at(10.51));
+  EXPECT_FALSE(fresh_at(std::nan("")));
+  EXPECT_FALSE(fresh_at(-std::numeric_limits<double>::infinity()));
+}
+
 TEST(FormationControllerSafety, InvalidOwnStateBrakes) {
   expect_brakes_and_recovers(StaleTeammatePolicy::kBrake, SafeStopReason::kOwnStateInvalid, [](ControlInput* in) {
     in->own.T_world_robot.heading_rad = std::numeric_limits<double>::infinity();

@@ -161,6 +161,33 @@ TEST(DriverCore, LeaderIsIdleUntilAGoalThenDrivesToIt) {
   EXPECT_GT(v, 0.05);  // forward, towards the goal along +x
 }
 
+// The planning leader's laser goes quiet: once its last scan is older than scan_timeout
+// (0.5 s) the planner gets none and asks to stop, and the leader brakes; it drives on when
+// scans come again.
+TEST(DriverCore, PlanningLeaderStopsWhileItsLaserIsQuietAndResumes) {
+  DriverCore core(parse_driver_options(block("leader", {{"map", {"narrowing_corridor.yaml"}}})));
+  core.set_goal({{5.0, 0.0}, 0.0});
+  const auto feed = [&](double t, bool laser) {
+    core.on_own_state(t, {0.0, 0.0, 0.0}, {});
+    if (laser) core.on_scan(t, corridor_scan(), Pose2{});
+    core.on_teammate_state(1, t, {-1.2, 0.9, 0.0}, {});
+    core.on_teammate_state(2, t, {-1.2, -0.9, 0.0}, {});
+    return core.cycle(t);
+  };
+  DriverCycle c;
+  for (int k = 0; k < 5; ++k) c = feed(0.1 * k, true);
+  EXPECT_EQ(c.status, AttractionStatus::kDriving);
+  EXPECT_EQ(c.safe_stop, SafeStopReason::kNone);
+  c = feed(0.8, false);  // 0.4 s since the last scan: still fresh
+  EXPECT_EQ(c.status, AttractionStatus::kDriving);
+  c = feed(1.0, false);  // 0.6 s
+  EXPECT_EQ(c.status, AttractionStatus::kNoScan);
+  EXPECT_EQ(c.safe_stop, SafeStopReason::kPlannerStop);
+  c = feed(1.1, true);
+  EXPECT_EQ(c.status, AttractionStatus::kDriving);
+  EXPECT_EQ(c.safe_stop, SafeStopReason::kNone);
+}
+
 TEST(DriverCore, FollowerBrakesOnStaleInputLaserOrTeammatesAndRecovers) {
   DriverCore core(parse_driver_options(block("left")));
   const auto feed = [&](double t, bool own, bool laser, bool team) {

@@ -124,6 +124,29 @@ TEST(PlannerReactor, ObstacleAcrossThePathCausesAReplan) {
   }
 }
 
+// A scan given again (the leader missed the next one) is not new evidence for the map,
+// which has counted it already. A return in a cell adds one and it takes two to block it,
+// so one reading changes nothing: nor when its scan comes four times. (Counted each time,
+// the return 2 m ahead of the leader, in free space, would block its cell from the second.)
+TEST(PlannerReactor, AHeldScanCountsOnceInTheMap) {
+  Scene s;
+  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  planner.set_goal({20.0, 0.0});
+  LaserScan one_reading;  // one beam, straight ahead, a return at 2 m
+  one_reading.ranges_m = {2.0};
+  const RobotState leader = at(11.5, 0.5);
+  const GlobalObstacleMap& map = planner.global_map();
+  const CellIndex at_return = map.geometry().cell_of({13.5, 0.5});
+  for (int k = 0; k < 4; ++k) {
+    planner.compute(leader, &one_reading, 0.0);
+    EXPECT_FALSE(map.blocked(at_return)) << "given " << k + 1 << " times";
+  }
+  // Two scans, each with the same reading, are two returns.
+  one_reading.stamp_s = 0.1;
+  planner.compute(leader, &one_reading, 0.1);
+  EXPECT_TRUE(map.blocked(at_return));
+}
+
 TEST(PlannerReactor, NoProgressForTheStuckTimeStops) {
   Scene s;
   PlannerReactorOptions options;

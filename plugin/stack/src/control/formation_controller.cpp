@@ -84,6 +84,10 @@ double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<dou
   return free_m;
 }
 
+bool scan_is_fresh(const LaserScan& scan, double now_s, const ControllerOptions& options) {
+  return std::isfinite(scan.stamp_s) && std::abs(now_s - scan.stamp_s) <= options.scan_timeout_s;
+}
+
 FormationController::FormationController(const FormationConfig& config, RobotIndex self)
     : config_(config),
       self_(self),
@@ -268,8 +272,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
       brake(SafeStopReason::kNoScan, out);
       return;
     }
-    if (std::abs(input.now_s - input.scan->stamp_s) > options.scan_timeout_s ||
-        !std::isfinite(input.scan->stamp_s)) {
+    if (!scan_is_fresh(*input.scan, input.now_s, options)) {
       brake(SafeStopReason::kScanStale, out);
       return;
     }

@@ -81,7 +81,7 @@ void PlannerReactor::update_local_goal(const Eigen::Vector2d& leader_world_m) {
   dstar_.set_goal(window.cell_of(*candidate));
 }
 
-Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* scan, double now_s) {
+Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* scan_given, double now_s) {
   if (!goal_world_m_) return stop(AttractionStatus::kNoGoal);
   if (goal_error_) return stop(*goal_error_);
   const Pose2& T_world_leader = leader.T_world_robot;
@@ -95,7 +95,9 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   }
 
   // The scan: without a valid reading there is nothing to avoid obstacles with.
-  if (scan == nullptr) return stop(AttractionStatus::kNoScan);
+  if (scan_given == nullptr) return stop(AttractionStatus::kNoScan);
+  const LaserScan* scan = &held_scan_.place(*scan_given, T_world_leader);
+  const bool scan_is_new = !held_scan_.last_was_held();
   extract_scan_points(*scan, options_.nd.max_range_m, &scan_points_);
   bool any_reading = false;
   for (std::size_t k = 0; k < scan->ranges_m.size() && !any_reading; ++k) {
@@ -103,9 +105,9 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   }
   if (!any_reading) return stop(AttractionStatus::kNoScan);
 
-  // Global level: what the scan shows goes into the map; E* repairs only what changed.
+  // Global level: what a new scan shows goes into the map; E* repairs only what changed.
   flipped_.clear();
-  global_map_.integrate(*scan, T_world_leader, &flipped_);
+  if (scan_is_new) global_map_.integrate(*scan, T_world_leader, &flipped_);
   const GridGeometry& g = global_map_.geometry();
   bool path_blocked = false;
   for (const CellIndex& c : flipped_) {
@@ -164,7 +166,7 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
     window_placed_ = true;
     dstar_.window_moved(entered_);
   }
-  local_map_.integrate(*scan, T_world_leader, &flipped_);
+  if (scan_is_new) local_map_.integrate(*scan, T_world_leader, &flipped_);
   dstar_.cells_changed(flipped_);
   update_local_goal(p);
   status_.local_path.clear();

@@ -72,6 +72,14 @@ struct ControlOutput {
 double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<double> curvatures_per_m,
                              const ControllerOptions& options);
 
+/// Whether `scan` is recent enough to act on at `now_s` [s, the formation's common clock]:
+/// its stamp is finite and within options.scan_timeout_s of now, either way (a stamp from
+/// the future beyond the timeout means the clocks disagree). A follower brakes on a scan
+/// that is not (SafeStopReason::kScanStale); a leader's caller gives its attraction source
+/// and controller no scan instead, and the planner asks to stop (AttractionStatus::kNoScan),
+/// as the Player driver and the harness both do.
+bool scan_is_fresh(const LaserScan& scan, double now_s, const ControllerOptions& options);
+
 class FormationController {
  public:
   /// `config` must come from the config loader (validated); `self` < robot count.

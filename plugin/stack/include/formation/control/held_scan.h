@@ -36,8 +36,14 @@ class HeldScan {
   /// from the pose of that cycle.
   void forget() { has_first_pose_ = false; }
 
+  /// Whether the last place() returned a placed copy: its scan had been given before (since
+  /// the last forget()), so its readings are counted already wherever they are
+  /// accumulated (an obstacle map's evidence) and must not be counted again.
+  bool last_was_held() const { return last_was_held_; }
+
  private:
   bool has_first_pose_ = false;
+  bool last_was_held_ = false;
   double stamp_s_ = 0.0;
   Pose2 T_frame_robot_first_;
   LaserScan placed_;

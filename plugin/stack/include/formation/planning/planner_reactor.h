@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "formation/control/held_scan.h"
 #include "formation/control/leader_attraction.h"
 #include "formation/environment/scan_points.h"
 #include "formation/planning/dstar_lite.h"
@@ -40,6 +41,10 @@ struct PlannerStatus {
 /// The leader's two-level planner with its reactive step, as a LeaderAttraction: E* on
 /// the global grid, D* Lite on a window that moves with the leader, the Nearness Diagram
 /// towards a point of the local path, and G_L from ND's direction and speed.
+///
+/// A scan given again (the leader missed the next one) is not integrated into the maps a
+/// second time, whose evidence has counted it already; ND sees it placed by the leader's
+/// motion since it was first given (HeldScan, in the world frame of the leader's state).
 class PlannerReactor final : public LeaderAttraction {
  public:
   /// `prior_map`: the leader's map (obstacles known beforehand; unknown space is free).
@@ -68,6 +73,7 @@ class PlannerReactor final : public LeaderAttraction {
   std::optional<AttractionStatus> goal_error_;
   PlannerStatus status_;
   ScanPoints scan_points_;
+  HeldScan held_scan_;
   std::vector<CellIndex> flipped_;
   std::vector<CellIndex> entered_;
   bool window_placed_ = false;
