@@ -19,7 +19,8 @@ struct ControllerOptions {
   double control_period_s = 0.1;
   /// A teammate state older than this is stale [s], > 0.
   double teammate_timeout_s = 1.0;
-  /// A follower whose newest scan is older than this brakes (no obstacle data) [s], > 0.
+  /// A follower whose newest scan is older than this brakes (no obstacle data); a leader's
+  /// planner is given no scan, and asks to stop (scan_is_fresh) [s], > 0.
   double scan_timeout_s = 0.5;
   StaleTeammatePolicy stale_teammate_policy = StaleTeammatePolicy::kBrake;
   /// Bound on the total force F_i or F_L handed to the motion generator [N], > 0.
