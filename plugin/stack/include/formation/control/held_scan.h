@@ -5,7 +5,8 @@
 
 namespace formation {
 
-/// A scan given to the controller again, placed where its returns are now.
+/// A scan given again (to the controller, to the leader's planner), placed where its
+/// returns are now.
 ///
 /// A robot that misses a scan goes on with the last one it received (the harness's lost
 /// scans; a Player laser that skips a cycle). Its readings were taken from where the robot
