@@ -509,8 +509,9 @@ TEST(BrakingLimit, ReturnsOnATeammateAreNotRemembered) {
 // way the robot has gone since (HeldScan), in its odometry frame or, without odometry, in
 // the world frame. A follower 0.8 m short of a wall drives 0.3 m on while no new scan
 // comes: its braking limit and its environment force see the wall 0.5 m off, as a new
-// scan would show it, not still 0.8 m off (harsh levels, default experiment, seed 273:
-// five scans lost in a row, and the right follower met a wall at 0.7 m/s).
+// scan would show it, not still 0.8 m off (harsh levels, default experiment, seed 273,
+// with the reverted push-only-across variant: five scans lost in a row, and the right
+// follower met a wall at 0.7 m/s).
 TEST(BrakingLimit, AHeldScanIsPlacedByTheWayTheRobotWentSince) {
   const FormationConfig config = triangle_config();
   const harness::LaserSpec laser = forward_laser();

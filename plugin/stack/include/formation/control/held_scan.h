@@ -11,10 +11,10 @@ namespace formation {
 /// A robot that misses a scan goes on with the last one it received (the harness's lost
 /// scans; a Player laser that skips a cycle). Its readings were taken from where the robot
 /// was then: used as they are, every wall stays where it was relative to the robot while
-/// the robot drives on. At the harsh levels, default experiment, seed 273, five scans were
-/// lost in a row; the right follower drove 0.35 m on a scan that showed the wall 0.6 to
-/// 0.9 m ahead, and when a scan came again the wall was 0.3 m off at 0.7 m/s: too close to
-/// stop.
+/// the robot drives on. At the harsh levels, default experiment, seed 273 (with the
+/// reverted push-only-across variant), five scans were lost in a row; the right follower
+/// drove 0.35 m on a scan that showed the wall 0.6 to 0.9 m ahead, and when a scan came
+/// again the wall was 0.3 m off at 0.7 m/s: too close to stop.
 ///
 /// A scan is told apart by its stamp. The robot's pose in a fixed frame (its odometry when
 /// it has one, else its localisation's world frame) is remembered on the cycle a scan is
