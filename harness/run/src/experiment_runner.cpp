@@ -155,10 +155,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
         // follower judges its scan's age itself.
         if (!faults.drop_scan()) delivered_scans[k] = std::move(scan);
         const formation::LaserScan* delivered = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
-        if (k == leader && delivered != nullptr &&
-            !formation::scan_is_fresh(*delivered, now, config.controller)) {
-          delivered = nullptr;
-        }
+        if (k == leader) delivered = formation::leader_scan_if_fresh(delivered, now, config.controller);
         formation::ControlInput input;
         input.now_s = now;
         input.own = estimates[k];

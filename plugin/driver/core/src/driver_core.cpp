@@ -91,7 +91,7 @@ DriverCycle DriverCore::cycle(double now_s) {
   input.scan = scan_ ? &*scan_ : nullptr;
   // The leader's planner gets no scan once the laser has gone quiet, and asks to stop
   // (kNoScan); followers judge their scan's age themselves.
-  if (options_.is_leader && scan_ && !scan_is_fresh(*scan_, now_s, timeouts)) input.scan = nullptr;
+  if (options_.is_leader) input.scan = leader_scan_if_fresh(input.scan, now_s, timeouts);
   input.team = team_;
   if (options_.is_leader) {
     input.attraction = attraction_->compute(*own_, input.scan, now_s);

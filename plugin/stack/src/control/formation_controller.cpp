@@ -88,6 +88,10 @@ bool scan_is_fresh(const LaserScan& scan, double now_s, const ControllerOptions&
   return std::isfinite(scan.stamp_s) && std::abs(now_s - scan.stamp_s) <= options.scan_timeout_s;
 }
 
+const LaserScan* leader_scan_if_fresh(const LaserScan* scan, double now_s, const ControllerOptions& options) {
+  return scan != nullptr && scan_is_fresh(*scan, now_s, options) ? scan : nullptr;
+}
+
 FormationController::FormationController(const FormationConfig& config, RobotIndex self)
     : config_(config),
       self_(self),

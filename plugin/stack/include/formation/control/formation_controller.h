@@ -75,10 +75,15 @@ double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<dou
 /// Whether `scan` is recent enough to act on at `now_s` [s, the formation's common clock]:
 /// its stamp is finite and within options.scan_timeout_s of now, either way (a stamp from
 /// the future beyond the timeout means the clocks disagree). A follower brakes on a scan
-/// that is not (SafeStopReason::kScanStale); a leader's caller gives its attraction source
-/// and controller no scan instead, and the planner asks to stop (AttractionStatus::kNoScan),
-/// as the Player driver and the harness both do.
+/// that is not (SafeStopReason::kScanStale); a leader is given none instead
+/// (leader_scan_if_fresh).
 bool scan_is_fresh(const LaserScan& scan, double now_s, const ControllerOptions& options);
+
+/// The scan a leader's caller hands the leader's attraction source and controller at
+/// `now_s` [s]: `scan` while it is fresh (scan_is_fresh), else null, so that the planner
+/// asks to stop (AttractionStatus::kNoScan). The Player driver and the harness both go by
+/// it, so a leader whose laser has gone quiet behaves the same in each.
+const LaserScan* leader_scan_if_fresh(const LaserScan* scan, double now_s, const ControllerOptions& options);
 
 class FormationController {
  public:
