@@ -7,6 +7,7 @@ add_library(formation_stack SHARED
   src/control/free_arc.cpp
   src/control/held_scan.cpp
   src/control/recent_returns.cpp
+  src/control/stall_relief.cpp
   src/control/leader_attraction.cpp
   src/control/straight_line_attraction.cpp
   src/environment/environment_force.cpp

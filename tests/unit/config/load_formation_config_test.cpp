@@ -239,6 +239,25 @@ TEST(LoadFormationConfigRejects, BadShapes) {
   expect_rejected(head + "  shape: {a: [0, 0], b: [1, 0], z: [2, 2]}\n", {"formation.shape.z", "unknown key"});
 }
 
+TEST(LoadFormationConfig, ReadsTheStallReliefOptions) {
+  const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
+  EXPECT_TRUE(defaults.controller.stall_relief);
+  EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_time_s, 20.0);
+  EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_distance_m, 0.25);
+  EXPECT_DOUBLE_EQ(defaults.controller.stall.release_distance_m, 1.0);
+  const FormationConfig config = parse_formation_config(
+      with("controller: {stall_relief: false, stall_time_s: 30, stall_distance_m: 0.1, stall_release_distance_m: 2}\n"),
+      "team.yaml");
+  EXPECT_FALSE(config.controller.stall_relief);
+  EXPECT_DOUBLE_EQ(config.controller.stall.stall_time_s, 30.0);
+  EXPECT_DOUBLE_EQ(config.controller.stall.stall_distance_m, 0.1);
+  EXPECT_DOUBLE_EQ(config.controller.stall.release_distance_m, 2.0);
+  expect_rejected(with("controller: {stall_time_s: 0}\n"), {"controller.stall_time_s", "must be > 0", "0"});
+  expect_rejected(with("controller: {stall_distance_m: -0.2}\n"), {"controller.stall_distance_m", "-0.2"});
+  expect_rejected(with("controller: {stall_release_distance_m: .inf}\n"), {"controller.stall_release_distance_m"});
+  expect_rejected(with("controller: {stall_relief: later}\n"), {"controller.stall_relief", "later"});
+}
+
 }  // namespace
 }  // namespace formation
 

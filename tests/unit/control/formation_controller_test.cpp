@@ -255,6 +255,41 @@ TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
   EXPECT_FALSE(well_ahead.second);
 }
 
+// 'right' 1 m ahead of the leader (pulled back, it may not reverse: it stays), a wall
+// ahead at 45 degrees, its line 0.42 m to the robot's right-front, whose near end, robot
+// frame (0.65, 0.05), is not between it and the leader behind: past that wall, the
+// follower is pushed off its line, half of it back (-x, along the leader's heading).
+// Still for the stall time, it is relieved, and the wall pushes it only across the
+// leader's heading.
+TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
+  const FormationConfig config = triangle_config();
+  auto team = team_at_rest(config, Pose2{}, 0.0);
+  team[2]->T_world_robot = Pose2{{1.0, 0.0}, 0.0};
+  const harness::SegmentWorld world({{{1.654, 0.054}, {2.361, 0.761}}});
+  const LaserScan scan = world.scan(team[2]->T_world_robot, forward_laser(), 0.0);
+  for (const bool relief_on : {true, false}) {
+    FormationConfig options = config;
+    options.controller.stall_relief = relief_on;
+    FormationController controller(options, 2);
+    const std::vector<ControlOutput> outputs = run_cycles(&controller, 2, team, scan, 0.0, 220);
+    for (int k = 0; k < 220; ++k) {
+      const ControlDiagnostics& d = outputs[k].diagnostics;
+      ASSERT_EQ(d.safe_stop, SafeStopReason::kNone);
+      ASSERT_FALSE(d.giving_way);
+      ASSERT_EQ(d.environment.influential.size(), 1u) << k;
+      // Relieved from the first cycle more than stall_time_s (20 s) after the first.
+      const bool relieved = relief_on && 0.1 * k > config.controller.stall.stall_time_s + 1e-9;
+      ASSERT_EQ(d.stall_relief, relieved) << k;
+      if (relieved) {
+        EXPECT_NEAR(d.environment_world_N.x(), 0.0, 1e-9) << k;
+        EXPECT_GT(d.environment_world_N.y(), 1.0) << k;  // still off the wall's line
+      } else {
+        EXPECT_LT(d.environment_world_N.x(), -1.0) << k;
+      }
+    }
+  }
+}
+
 // Beside is judged along the leader's heading: 'right' turned 40 degrees towards 'left',
 // which is 0.3 m ahead and 1.0 m to the side along the leader's way, has it 0.87 m ahead
 // in its own frame, but still gives way.

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "formation/common/angle.h"
+
 namespace formation {
 namespace {
 
@@ -60,15 +62,51 @@ TEST(FreeTurn, APointBesideTheRobotIsReachedWhenACornerSwingsRoundToIt) {
   const double step = 0.001;
   for (const double r : {0.30, 0.33, 0.35}) {
     const double expected = std::acos(0.25 / r);
-    const double left = free_turn_angle_rad({{0.0, r}}, 1.0, footprint, M_PI, step);
+    const double left = free_turn_angle_rad({{0.0, r}}, 1.0, footprint, M_PI, step, 0.0);
     EXPECT_LE(left, expected) << r;
     EXPECT_GT(left, expected - step) << r;
     // By symmetry the right turn swings the rear corner round to it through the same angle.
-    EXPECT_NEAR(free_turn_angle_rad({{0.0, r}}, -1.0, footprint, M_PI, step), left, step) << r;
+    EXPECT_NEAR(free_turn_angle_rad({{0.0, r}}, -1.0, footprint, M_PI, step, 0.0), left, step) << r;
   }
   // Beyond the corners' circle, sqrt(0.255^2 + 0.25^2) = 0.357 m, no turn reaches it.
-  EXPECT_TRUE(std::isinf(free_turn_angle_rad({{0.0, 0.36}}, 1.0, footprint, M_PI, step)));
-  EXPECT_EQ(free_turn_angle_rad({{0.1, 0.1}}, 1.0, footprint, M_PI, step), 0.0);
+  EXPECT_TRUE(std::isinf(free_turn_angle_rad({{0.0, 0.36}}, 1.0, footprint, M_PI, step, 0.0)));
+  EXPECT_EQ(free_turn_angle_rad({{0.1, 0.1}}, 1.0, footprint, M_PI, step, 0.0), 0.0);
+}
+
+// Just beyond the corners' circle, within beyond_corners_m of it, a point stops the turn
+// once a corner's bearing reaches its bearing: a point at bearing b between the front left
+// corner's bearing c = atan2(W/2, L/2) and the rear left one's, pi - c, is reached turning
+// left by the front left corner after b - c, and turning right by the rear left corner
+// after pi - c - b.
+TEST(FreeTurn, APointJustBeyondTheCornersCircleIsReachedWhenACornersBearingReachesIt) {
+  const Footprint footprint{0.51, 0.50};
+  const double step = 0.001, margin_m = 0.015;
+  const double corner_rad = std::atan2(0.25, 0.255);
+  const double r = 0.36;  // 3 mm beyond the 0.357 m circle
+  for (const double bearing_deg : {50.0, 60.0, 90.0}) {
+    const double b = deg_to_rad(bearing_deg);
+    const Eigen::Vector2d p(r * std::cos(b), r * std::sin(b));
+    const double left = free_turn_angle_rad({p}, 1.0, footprint, M_PI, step, margin_m);
+    EXPECT_LE(left, b - corner_rad) << bearing_deg;
+    EXPECT_GT(left, b - corner_rad - step) << bearing_deg;
+    const double expected_right = M_PI - corner_rad - b;
+    const double right = free_turn_angle_rad({p}, -1.0, footprint, M_PI, step, margin_m);
+    EXPECT_LE(right, expected_right) << bearing_deg;
+    EXPECT_GT(right, expected_right - step) << bearing_deg;
+    // With no margin, or farther out than it, no turn reaches it.
+    EXPECT_TRUE(std::isinf(free_turn_angle_rad({p}, 1.0, footprint, M_PI, step, 0.0))) << bearing_deg;
+    const Eigen::Vector2d far = p * ((0.357 + margin_m + 0.002) / r);
+    EXPECT_TRUE(std::isinf(free_turn_angle_rad({far}, 1.0, footprint, M_PI, step, margin_m))) << bearing_deg;
+  }
+  // Beyond the horizon: not reached. Less than a step ahead of a corner: no room at all.
+  const Eigen::Vector2d at_120(r * std::cos(deg_to_rad(120.0)), r * std::sin(deg_to_rad(120.0)));
+  EXPECT_TRUE(std::isinf(free_turn_angle_rad({at_120}, 1.0, footprint, deg_to_rad(10.0), step, margin_m)));
+  const double by_corner_rad = corner_rad + 0.5 * step;
+  const Eigen::Vector2d by_corner(r * std::cos(by_corner_rad), r * std::sin(by_corner_rad));
+  EXPECT_EQ(free_turn_angle_rad({by_corner}, 1.0, footprint, M_PI, step, margin_m), 0.0);
+  // Inside the circle the margin changes nothing: the footprint's own sweep decides.
+  EXPECT_EQ(free_turn_angle_rad({{0.0, 0.33}}, 1.0, footprint, M_PI, step, margin_m),
+            free_turn_angle_rad({{0.0, 0.33}}, 1.0, footprint, M_PI, step, 0.0));
 }
 
 TEST(FreeArc, APointUnderTheFootprintLeavesNoRoom) {

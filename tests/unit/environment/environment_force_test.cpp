@@ -114,6 +114,46 @@ TEST(EnvironmentForce, BeyondItsEndAWallLeadingAwayFromTheLeaderDoesNotGuide) {
   EXPECT_NEAR(force.influential[0].tangential_robot_N.x(), options.repulsion_gain_Nm2 / d2, 1e-9);
 }
 
+// The same wall, with past_walls_push_only_across (a relieved follower): the leader's
+// near end is not between the robot and the leader, so of Fr only the part across the
+// leader's heading is left. With the leader heading along -x it is Fr itself, (0, -k/d^2);
+// 30 degrees off -x, k/d^2 cos(30 deg) perpendicular to the heading; heading across the
+// wall, nothing. Without a leader there is no "past": the whole push.
+TEST(EnvironmentForce, BeyondItsEndAWallThePastRobotIsPushedOnlyAcrossTheLeadersHeading) {
+  EnvironmentForceOptions options = unbounded();
+  options.past_walls_push_only_across = true;
+  EnvironmentForce force;
+  const double d2 = 0.4 * 0.4 + 0.6 * 0.6;
+  const double magnitude_N = options.repulsion_gain_Nm2 / d2;
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{-2.0, 0.3}, M_PI}, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  ASSERT_TRUE(force.influential[0].from_endpoint);
+  EXPECT_EQ(force.influential[0].tangential_robot_N, Eigen::Vector2d::Zero());
+  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -magnitude_N)).norm(), 0.0, 1e-9);
+
+  const double heading_rad = M_PI - deg_to_rad(30.0);
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{-2.0, 0.3}, heading_rad}, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  const Eigen::Vector2d heading(std::cos(heading_rad), std::sin(heading_rad));
+  EXPECT_NEAR(force.total_robot_N.dot(heading), 0.0, 1e-9);
+  EXPECT_NEAR(force.total_robot_N.norm(), magnitude_N * std::cos(deg_to_rad(30.0)), 1e-9);
+  EXPECT_LT(force.total_robot_N.y(), 0.0);  // still off the wall
+
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{-2.0, 0.3}, M_PI / 2.0}, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_NEAR(force.total_robot_N.norm(), 0.0, 1e-9);
+
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, std::nullopt, options, &force);
+  EXPECT_NEAR((force.total_robot_N - Eigen::Vector2d(0.0, -magnitude_N)).norm(), 0.0, 1e-9);
+
+  // A wall leading on towards the leader (its near end between them) is not one the robot
+  // is past: pushed off its line and guided along it, as without the option.
+  compute_environment_force({segment({0.4, 0.6}, {1.4, 0.6})}, LeaderView{{3.0, 0.3}, M_PI / 2.0}, options, &force);
+  ASSERT_EQ(force.influential.size(), 1u);
+  EXPECT_NEAR(force.influential[0].repulsive_robot_N.y(), -magnitude_N, 1e-9);
+  EXPECT_NEAR(force.influential[0].tangential_robot_N.x(), magnitude_N, 1e-9);
+}
+
 TEST(EnvironmentForce, AWallAcrossTheWayBeyondItsEndDoesNotPushBack) {
   const EnvironmentForceOptions options = unbounded();
   EnvironmentForce force;

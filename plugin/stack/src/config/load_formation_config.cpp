@@ -294,6 +294,10 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
   c->give_way_behind_m = r.real("give_way_behind_m", c->give_way_behind_m, non_negative());
   c->give_way_side_m = r.real("give_way_side_m", c->give_way_side_m, positive());
   c->give_way_speed_mps = r.real("give_way_speed_mps", c->give_way_speed_mps, non_negative());
+  c->stall_relief = r.boolean("stall_relief", c->stall_relief);
+  c->stall.stall_time_s = r.real("stall_time_s", c->stall.stall_time_s, positive());
+  c->stall.stall_distance_m = r.real("stall_distance_m", c->stall.stall_distance_m, positive());
+  c->stall.release_distance_m = r.real("stall_release_distance_m", c->stall.release_distance_m, positive());
   r.finish();
 }
 

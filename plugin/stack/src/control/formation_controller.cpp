@@ -23,6 +23,13 @@ constexpr double kArcStep_m = 0.02;
 constexpr double kTurnHorizon_rad = M_PI / 2.0;
 constexpr double kTurnStep_rad = M_PI / 180.0;
 constexpr double kTurnMargin_rad = 3.0 * M_PI / 180.0;
+// How far beyond the corners' circle a return still stops a relieved follower's turn in
+// place, once a corner's bearing reaches it [m]: above the laser's 1 cm noise. Beside the
+// narrow passage's zone corner, the nearest map pixel lies 2 to 3 mm inside the 0.357 m
+// circle; the laser, with its noise, rarely put a return there, and with the funnel's
+// walls no longer pushing it back, the right follower turning on the spot swung its
+// corner into it (5 seeds of 1000).
+constexpr double kReliefTurnBeyondCorners_m = 0.015;
 
 // How far beyond what the robot can drive between two cycles its pose in the memory's
 // frame may move before the memory counts it as a jump of the frame and forgets [m, rad]:
@@ -99,7 +106,9 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
       motion_(config.motion_model, generator_limits(config)),
       recent_returns_(config.controller.return_memory_s, kBrakingHorizon_m),
       endpoints_(config.formation.robot_count()),
-      linked_(config.formation.robot_count(), false) {
+      linked_(config.formation.robot_count(), false),
+      stall_relief_(config.controller.stall),
+      environment_options_(config.environment) {
   for (RobotIndex k = 0; k < config_.formation.robot_count(); ++k) {
     linked_[k] = k != self && config_.formation.linked(self, k);
   }
@@ -201,6 +210,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.free_turn_left_rad = std::numeric_limits<double>::infinity();
   diag.free_turn_right_rad = std::numeric_limits<double>::infinity();
   diag.giving_way = false;
+  diag.stall_relief = false;
   diag.memory_in_odometry_frame = false;
   diag.remembered_returns = recent_returns_.size();
 
@@ -260,6 +270,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   // ends the cycle early.
   const LaserScan* scan = nullptr;
   Pose2 T_memory_robot;
+  bool giving_way = false;  // followers
   Eigen::Vector2d total_world_N = diag.structure.total_world_N;
   if (is_leader()) {
     // F_L = G_L + SD_L (eq. 6). A planner that cannot go on stops the leader outright:
@@ -291,8 +302,10 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
       leader_view = LeaderView{T_world_robot.inverse_transform_point(T_world_leader.translation_m),
                                T_world_leader.heading_rad - T_world_robot.heading_rad};
     }
-    compute_environment_force(diag.scan.segments_robot, leader_view, config_.environment,
-                              &diag.environment);
+    giving_way = options.give_way && gives_way(input, T_world_robot);
+    diag.stall_relief = options.stall_relief && stall_relief_.update(input.now_s, T_world_robot.translation_m, giving_way);
+    environment_options_.past_walls_push_only_across = diag.stall_relief;
+    compute_environment_force(diag.scan.segments_robot, leader_view, environment_options_, &diag.environment);
     diag.environment_world_N = T_world_robot.rotate_to_parent(diag.environment.total_robot_N);
     total_world_N += diag.damping_world_N + diag.environment_world_N;
   }
@@ -365,8 +378,11 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     // Turning in place swings the corners round: the yaw rate towards a point within
     // their reach is held to what stops short of it, as the forward speed is.
     const double alpha = config_.motion_limits.max_angular_accel_radps2;
-    diag.free_turn_left_rad = free_turn_angle_rad(obstacles_.points_robot_m, 1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
-    diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad, kTurnStep_rad);
+    const double beyond_corners_m = diag.stall_relief ? kReliefTurnBeyondCorners_m : 0.0;
+    diag.free_turn_left_rad = free_turn_angle_rad(obstacles_.points_robot_m, 1.0, footprint, kTurnHorizon_rad,
+                                                  kTurnStep_rad, beyond_corners_m);
+    diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad,
+                                                   kTurnStep_rad, beyond_corners_m);
     caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, period_s);
     caps.max_right_radps = stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, period_s);
     const auto speed_within = [&](double free_m) {
@@ -411,7 +427,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
       }
     }
   }
-  if (!is_leader() && options.give_way && gives_way(input, T_world_robot)) {
+  if (giving_way) {
     diag.giving_way = true;
     caps.max_forward_mps = std::min(caps.max_forward_mps, options.give_way_speed_mps);
   }

@@ -53,14 +53,34 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
 }
 
 double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, double direction,
-                           const Footprint& footprint, double horizon_rad, double step_rad) {
+                           const Footprint& footprint, double horizon_rad, double step_rad,
+                           double beyond_corners_m) {
   const double half_length_m = 0.5 * footprint.length_m, half_width_m = 0.5 * footprint.width_m;
   const double circumradius_m = std::hypot(half_length_m, half_width_m);
   const double sign = direction >= 0.0 ? 1.0 : -1.0;
   const int steps = static_cast<int>(std::ceil(horizon_rad / step_rad));
+  // The corners' bearings from the centre (front left, front right, rear left, rear right).
+  const double corner_rad = std::atan2(half_width_m, half_length_m);
+  const double corner_bearings_rad[4] = {corner_rad, -corner_rad, M_PI - corner_rad, corner_rad - M_PI};
   double free_rad = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : points_robot_m) {
-    if (p.norm() > circumradius_m) continue;  // beyond the corners' circle no turn reaches it
+    const double range_m = p.norm();
+    if (range_m > circumradius_m + beyond_corners_m) continue;  // no turn comes near it
+    if (range_m > circumradius_m) {
+      // Just beyond the corners' circle: reached when a corner's bearing, turning, reaches
+      // the point's. The first step at or past that angle is the contact step.
+      const double bearing_rad = std::atan2(p.y(), p.x());
+      double reached_rad = std::numeric_limits<double>::infinity();
+      for (const double corner_bearing_rad : corner_bearings_rad) {
+        double ahead_rad = std::fmod(sign * (bearing_rad - corner_bearing_rad), 2.0 * M_PI);
+        if (ahead_rad < 0.0) ahead_rad += 2.0 * M_PI;
+        reached_rad = std::min(reached_rad, ahead_rad);
+      }
+      if (reached_rad > horizon_rad) continue;
+      const double contact_step = std::ceil(reached_rad / step_rad - 1e-9);
+      free_rad = std::min(free_rad, std::max(0.0, (contact_step - 1.0) * step_rad));
+      continue;
+    }
     for (int i = 0; i <= steps; ++i) {
       if ((i - 1) * step_rad >= free_rad) break;
       const double angle = sign * std::min(horizon_rad, i * step_rad);

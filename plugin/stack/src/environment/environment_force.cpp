@@ -86,6 +86,9 @@ void compute_environment_force(const std::vector<LineSegment>& segments_robot,
         const double length_m = segment.length_m();
         if ((t_robot_m < 0.0 && t_leader_m > 0.0) || (t_robot_m > length_m && t_leader_m < length_m)) {
           add_tangential(ut_line, magnitude_N, *leader, options, &force);
+        } else if (options.past_walls_push_only_across) {
+          const Eigen::Vector2d leader_heading(std::cos(leader->heading_robot_rad), std::sin(leader->heading_robot_rad));
+          force.repulsive_robot_N -= force.repulsive_robot_N.dot(leader_heading) * leader_heading;
         }
       }
       sum += bounded_segment_force(options, &force);

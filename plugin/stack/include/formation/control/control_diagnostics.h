@@ -60,6 +60,8 @@ struct ControlDiagnostics {
   std::size_t remembered_returns = 0;
   /// A follower listed before this one was beside it, so it held back (followers).
   bool giving_way = false;
+  /// The follower was stalled and is relieved (ControllerOptions::stall_relief).
+  bool stall_relief = false;
   MotionStep motion;
 };
 

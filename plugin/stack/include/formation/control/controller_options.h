@@ -1,5 +1,7 @@
 #pragma once
 
+#include "formation/control/stall_relief.h"
+
 namespace formation {
 
 /// What a robot does when a teammate it is linked to goes stale.
@@ -99,6 +101,24 @@ struct ControllerOptions {
   double give_way_behind_m = 0.6;  ///< >= 0
   double give_way_side_m = 1.5;    ///< > 0
   double give_way_speed_mps = 0.05;  ///< >= 0
+
+  /// Stall relief, beyond the paper: a follower held in place (StallRelief: not moved
+  /// stall_distance_m in stall_time_s, and not giving way) is relieved until it is
+  /// release_distance_m from where it stalled. Meanwhile a wall it is past in the
+  /// leader's direction pushes it only across the leader's heading
+  /// (EnvironmentForceOptions::past_walls_push_only_across), and its turn in place stops
+  /// where a corner's bearing reaches a return up to 1.5 cm beyond the corners' circle
+  /// (free_turn_angle_rad's beyond_corners_m), since with those walls no longer pushing it
+  /// back it comes closer to a corner. (At the narrow passage's mouth, the funnel's walls,
+  /// whose ends the follower is past, pushed it back against its links' pull into the
+  /// zone, and it turned on the spot there until the leader's stuck rule stopped the team:
+  /// 51 seeds of 1000. With those walls pushing only across all the time, 985 passed, but
+  /// the followers closed up at the zone and two footprints were inside it together in
+  /// the paper's experiment, seed 1; relieved only once stalled for 20 s, 976, no
+  /// collision, and seed 1 as before. Relieved after 10 s: 986, but 7 collisions without
+  /// the wider turn check.)
+  bool stall_relief = true;
+  StallReliefOptions stall;
 };
 
 }  // namespace formation

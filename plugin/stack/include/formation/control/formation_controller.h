@@ -11,6 +11,7 @@
 #include "formation/control/control_diagnostics.h"
 #include "formation/control/free_arc.h"
 #include "formation/control/held_scan.h"
+#include "formation/control/stall_relief.h"
 #include "formation/control/recent_returns.h"
 #include "formation/environment/scan_pipeline.h"
 #include "formation/motion/motion_generator.h"
@@ -131,6 +132,8 @@ class FormationController {
   bool has_torsional_link_ = false;
   std::vector<std::optional<LinkEndpoint>> endpoints_;
   std::vector<bool> linked_;  // linked_[k]: a link joins this robot and robot k
+  StallRelief stall_relief_;
+  EnvironmentForceOptions environment_options_;  // the config's, with this cycle's relief
 };
 
 }  // namespace formation

@@ -40,7 +40,14 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
 /// centre too: a corner swings round. Turned in steps of at most `step_rad` (> 0) up to
 /// `horizon_rad` (>= 0); the answer is the last step before contact (0 when a point is
 /// under the footprint already), +infinity when no point is reached within the horizon.
+///
+/// A point beyond the circle the corners sweep, by no more than `beyond_corners_m` (>= 0,
+/// m), counts as reached when a corner's bearing from the centre, turning, reaches the
+/// point's: the corner passes within that margin of it. A wall whose nearest point lies a
+/// few millimetres inside the circle is seen by a laser with centimetres of noise as often
+/// just outside it as inside (0: only points within the circle count).
 double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, double direction,
-                           const Footprint& footprint, double horizon_rad, double step_rad);
+                           const Footprint& footprint, double horizon_rad, double step_rad,
+                           double beyond_corners_m);
 
 }  // namespace formation

@@ -43,6 +43,12 @@ struct EnvironmentForceOptions {
   /// with a door in it, would push it back from the door. (45 degrees: 6 collisions in
   /// 30 seeds of the three corridors; 70: none, and a column passes a door.)
   double endpoint_max_angle_rad = 1.22173;  // 70 degrees
+  /// A wall beyond whose zone the robot lies, with its near end not between the robot and
+  /// the leader (the robot is past it in the leader's direction), pushes it only across
+  /// the leader's heading: the part of Fr along the heading is dropped. Not a config key:
+  /// the controller sets it while a follower is relieved from a stall
+  /// (ControllerOptions::stall_relief).
+  bool past_walls_push_only_across = false;
   /// Bound on the force of one segment, repulsive plus tangential [N], > 0.
   double max_segment_force_N = 40.0;
   /// Bound on E_i, the sum over segments [N], > 0.
@@ -105,8 +111,10 @@ bool in_influence_zone(const LineSegment& segment_robot, double margin_m);
 /// not contain the robot still acts on it when the line lies within endpoint_max_angle_rad
 /// of the robot's heading: Fr off its line, with d the distance to the segment's nearer
 /// end, and Ft along it as above when that end lies between the robot and the leader's
-/// projection on the line; it is listed in `influential` with from_endpoint set and
-/// counted in outside_influence_zone. `out` is overwritten; its storage is reused.
+/// projection on the line; when it does not (the robot is past the wall in the leader's
+/// direction, a leader given) and past_walls_push_only_across is set, Fr keeps only its
+/// part across the leader's heading. It is listed in `influential` with from_endpoint set
+/// and counted in outside_influence_zone. `out` is overwritten; its storage is reused.
 void compute_environment_force(const std::vector<LineSegment>& segments_robot,
                                const std::optional<LeaderView>& leader,
                                const EnvironmentForceOptions& options, EnvironmentForce* out);
