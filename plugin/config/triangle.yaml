@@ -77,6 +77,10 @@ controller:
   give_way_behind_m: 0.6
   give_way_side_m: 1.5
   give_way_speed_mps: 0.05
+  stall_relief: true       # a follower held in place is pushed only across by walls it is past
+  stall_time_s: 20.0       # ... once it has not moved stall_distance_m in this long, not giving way
+  stall_distance_m: 0.25
+  stall_release_distance_m: 1.0  # ... until it is this far from where it stalled
 
 attraction:            # straight-line G_L, where the way is clear
   gain_N_per_m: 10.0

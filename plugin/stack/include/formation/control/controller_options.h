@@ -114,9 +114,9 @@ struct ControllerOptions {
   /// zone, and it turned on the spot there until the leader's stuck rule stopped the team:
   /// 51 seeds of 1000. With those walls pushing only across all the time, 985 passed, but
   /// the followers closed up at the zone and two footprints were inside it together in
-  /// the paper's experiment, seed 1; relieved only once stalled for 20 s, 976, no
-  /// collision, and seed 1 as before. Relieved after 10 s: 986, but 7 collisions without
-  /// the wider turn check.)
+  /// the test suite's shortened narrow passage, seed 1; relieved only once stalled for
+  /// 20 s, 976, no collision, and seed 1 as before, bit for bit. Relieved after 10 s: 986,
+  /// but 7 collisions without the wider turn check.)
   bool stall_relief = true;
   StallReliefOptions stall;
 };

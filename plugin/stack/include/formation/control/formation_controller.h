@@ -11,8 +11,8 @@
 #include "formation/control/control_diagnostics.h"
 #include "formation/control/free_arc.h"
 #include "formation/control/held_scan.h"
-#include "formation/control/stall_relief.h"
 #include "formation/control/recent_returns.h"
+#include "formation/control/stall_relief.h"
 #include "formation/environment/scan_pipeline.h"
 #include "formation/motion/motion_generator.h"
 

@@ -22,19 +22,20 @@ struct StallReliefOptions {
 /// Tells a follower that is held in place (a narrow passage's mouth: the funnel's walls
 /// pushing it back against its links) from one that is moving or waiting its turn.
 ///
-/// Progress is measured from an anchor: the position where the follower last was when it
-/// had moved stall_distance_m from the anchor before, or when it gave way (a follower
-/// waiting for the one before it is not stalled, whatever the time it waits). Once the
-/// anchor is older than stall_time_s, relief starts, at the follower's position then; it
-/// ends once the follower is release_distance_m from there, and the anchor starts again.
+/// Progress is measured from an anchor, a position and a time. The anchor moves to the
+/// follower's position and time on every cycle in which the follower is stall_distance_m
+/// or more from it, or gives way (a follower waiting for the one before it is not
+/// stalled, however long it waits). Once the anchor is older than stall_time_s, relief
+/// starts, at the follower's position then; it ends once the follower is
+/// release_distance_m from there, and the anchor starts again from that cycle.
 /// Deterministic: a function of the positions and times given.
 class StallRelief {
  public:
   explicit StallRelief(const StallReliefOptions& options) : options_(options) {}
 
   /// Updates with this cycle's position `p_m` at `now_s` and whether the follower gives way
-  /// this cycle; returns whether relief holds this cycle. A time that does not advance
-  /// counts as no time passed.
+  /// this cycle; returns whether relief holds this cycle. A time before the anchor's (a
+  /// clock set back) moves the anchor there.
   bool update(double now_s, const Eigen::Vector2d& p_m, bool giving_way);
 
   bool active() const { return relief_from_m_.has_value(); }
