@@ -36,6 +36,7 @@ if(FORMATION_BUILD_TESTS)
     unit/control/formation_controller_test.cpp
     unit/control/free_arc_test.cpp
     unit/control/held_scan_test.cpp
+    unit/control/own_track_test.cpp
     unit/control/stall_relief_test.cpp
     unit/control/recent_returns_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)

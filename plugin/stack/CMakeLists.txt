@@ -6,6 +6,7 @@ add_library(formation_stack SHARED
   src/control/formation_controller.cpp
   src/control/free_arc.cpp
   src/control/held_scan.cpp
+  src/control/own_track.cpp
   src/control/recent_returns.cpp
   src/control/stall_relief.cpp
   src/control/leader_attraction.cpp
