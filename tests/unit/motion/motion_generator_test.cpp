@@ -135,5 +135,30 @@ TEST(MotionGenerator, BrakeDeceleratesAtTheLimitToExactlyZero) {
   EXPECT_EQ(steps, 12);  // 0.6 m/s at 0.5 m/s^2 in 0.1 s steps
 }
 
+// Backing up first stops the turn at the angular acceleration limit, then goes straight
+// back at the linear one to the speed asked for, even with a reverse limit of 0 (a robot
+// that may not drive backward under its forces).
+TEST(MotionGenerator, BackUpStopsTurningThenReachesTheAskedReverseSpeedStraight) {
+  MotionLimits limits;
+  limits.max_reverse_mps = 0.0;
+  MotionGenerator generator(MotionModelParameters{}, limits);
+  generator.reset({0.0, 0.5});
+  MotionStep step = generator.back_up(0.1, 0.1);
+  EXPECT_EQ(step.state.linear_mps, 0.0);
+  EXPECT_NEAR(step.state.angular_radps, 0.5 - limits.max_angular_accel_radps2 * 0.1, 1e-12);
+  step = generator.back_up(0.1, 0.1);
+  step = generator.back_up(0.1, 0.1);
+  EXPECT_EQ(step.state.angular_radps, 0.0);  // 0.5 rad/s at 2 rad/s^2 in 0.1 s steps
+  EXPECT_EQ(step.state.linear_mps, 0.0);
+  step = generator.back_up(0.1, 0.1);
+  EXPECT_NEAR(step.state.linear_mps, -0.05, 1e-12);  // 0.5 m/s^2 for 0.1 s
+  for (int k = 0; k < 10; ++k) step = generator.back_up(0.1, 0.1);
+  EXPECT_DOUBLE_EQ(step.command.linear_mps, -0.1);
+  EXPECT_EQ(step.command.angular_radps, 0.0);
+  // Forces take over again from there, with no reverse: a backward force stops it.
+  step = generator.advance({-5.0, 0.0}, 0.1);
+  EXPECT_EQ(step.state.linear_mps, 0.0);
+}
+
 }  // namespace
 }  // namespace formation

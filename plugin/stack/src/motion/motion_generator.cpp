@@ -70,7 +70,7 @@ MotionStep MotionGenerator::advance(const Eigen::Vector2d& force_robot_N, double
                          steady.angular_radps + (state_.angular_radps - steady.angular_radps) * decay_w};
   target.linear_mps = std::min(target.linear_mps, caps.max_forward_mps);
   target.angular_radps = std::clamp(target.angular_radps, -caps.max_right_radps, caps.max_left_radps);
-  return limit_and_emit(target, dt_s);
+  return limit_and_emit(target, dt_s, limits_.max_reverse_mps);
 }
 
 MotionStep MotionGenerator::preview(const Eigen::Vector2d& force_robot_N, double dt_s, const SpeedCaps& caps) const {
@@ -78,17 +78,23 @@ MotionStep MotionGenerator::preview(const Eigen::Vector2d& force_robot_N, double
   return copy.advance(force_robot_N, dt_s, caps);
 }
 
-MotionStep MotionGenerator::brake(double dt_s) { return limit_and_emit({0.0, 0.0}, dt_s); }
+MotionStep MotionGenerator::brake(double dt_s) { return limit_and_emit({0.0, 0.0}, dt_s, limits_.max_reverse_mps); }
+
+MotionStep MotionGenerator::back_up(double speed_mps, double dt_s) {
+  // A turn still on would swing the robot off the line it backs along: it stops first.
+  const double target_mps = state_.angular_radps == 0.0 ? -speed_mps : 0.0;
+  return limit_and_emit({target_mps, 0.0}, dt_s, speed_mps);
+}
 
 void MotionGenerator::reset(const VelocityCommand& state) { state_ = state; }
 
-MotionStep MotionGenerator::limit_and_emit(const VelocityCommand& target, double dt_s) {
+MotionStep MotionGenerator::limit_and_emit(const VelocityCommand& target, double dt_s, double max_reverse_mps) {
   MotionStep step;
   double v = rate_limit(state_.linear_mps, target.linear_mps, limits_.max_linear_accel_mps2 * dt_s,
                         &step.acceleration_limited);
   double w = rate_limit(state_.angular_radps, target.angular_radps,
                         limits_.max_angular_accel_radps2 * dt_s, &step.acceleration_limited);
-  v = clamp_flag(v, -limits_.max_reverse_mps, limits_.max_forward_mps, &step.velocity_limited);
+  v = clamp_flag(v, -max_reverse_mps, limits_.max_forward_mps, &step.velocity_limited);
   w = clamp_flag(w, -limits_.max_angular_radps, limits_.max_angular_radps, &step.velocity_limited);
   state_ = {v, w};
   step.state = state_;
