@@ -277,7 +277,7 @@ TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
       ASSERT_EQ(d.safe_stop, SafeStopReason::kNone);
       ASSERT_FALSE(d.giving_way);
       ASSERT_EQ(d.environment.influential.size(), 1u) << k;
-      // Relieved from the first cycle more than stall_time_s (20 s) after the first.
+      // Relieved from the first cycle more than stall_time_s (12 s) after the first.
       const bool relieved = relief_on && 0.1 * k > config.controller.stall.stall_time_s + 1e-9;
       ASSERT_EQ(d.stall_relief, relieved) << k;
       if (relieved) {
@@ -286,6 +286,66 @@ TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
       } else {
         EXPECT_LT(d.environment_world_N.x(), -1.0) << k;
       }
+    }
+  }
+}
+
+// 'right' drives 1 m straight in along world x, 2 cm a cycle, to x = 0 and stays there,
+// giving way to 'left' 1 m beside it; then it turns a quarter turn on the spot, or not.
+// Left as it is, it stalls while giving way and, 12 s on, backs off: straight back, at the
+// 0.1 m/s the options allow, over the half metre of its own track the back-off may use.
+// Turned, its back faces ground its footprint never covered, so it does not back off; nor
+// with back-off turned off.
+std::vector<ControlOutput> drive_in_and_wait(const FormationConfig& config, bool turn_at_the_end) {
+  auto team = team_at_rest(config, Pose2{{1.2, 0.9}, 0.0}, 0.0);  // 'right' at the origin
+  FormationController controller(config, 2);
+  std::vector<ControlOutput> outputs(300);
+  for (int k = 0; k < 300; ++k) {
+    const double now = 0.1 * k;
+    const double heading = turn_at_the_end ? deg_to_rad(2.0 * std::clamp(k - 50, 0, 45)) : 0.0;
+    team[2]->T_world_robot = Pose2{{std::min(0.0, -1.0 + 0.02 * k), 0.0}, heading};
+    team[1]->T_world_robot = Pose2{{0.0, 1.0}, 0.0};
+    for (auto& state : team) state->stamp_s = now;
+    const LaserScan scan = empty_scan(now);
+    controller.step(input_for(2, team, &scan, now), &outputs[k]);
+  }
+  return outputs;
+}
+
+TEST(StallRelief, AFollowerStalledWhileGivingWayBacksOffOverItsOwnTrack) {
+  const FormationConfig config = triangle_config();
+  const std::vector<ControlOutput> outputs = drive_in_and_wait(config, false);
+  std::optional<double> first_s;
+  for (int k = 0; k < 300; ++k) {
+    const ControlDiagnostics& d = outputs[k].diagnostics;
+    ASSERT_EQ(d.safe_stop, SafeStopReason::kNone) << k;
+    if (k >= 11) {
+      ASSERT_TRUE(d.giving_way) << k;  // 'left' less than 0.8 m ahead from x = -0.78 m
+    }
+    if (!d.stall_back_off) {
+      ASSERT_FALSE(first_s.has_value()) << k;  // nothing ends it: 'right' is not moved here
+      continue;
+    }
+    if (!first_s) first_s = 0.1 * k;
+    EXPECT_NEAR(d.back_off_room_m, config.controller.stall.back_off_distance_m, 1e-9) << k;
+    EXPECT_LE(outputs[k].command.linear_mps, 0.0) << k;
+    EXPECT_GE(outputs[k].command.linear_mps, -config.controller.stall.back_off_speed_mps - 1e-12) << k;
+    // It stops the turn its forces had it on before it backs, then backs straight.
+    EXPECT_TRUE(d.motion.state.angular_radps == 0.0 || d.motion.state.linear_mps == 0.0) << k;
+  }
+  // Its clock last restarted in the last 0.25 m of its way in (from t = 3.75 s to 5 s), and
+  // it backs off on the first cycle more than 12 s after that.
+  ASSERT_TRUE(first_s.has_value());
+  EXPECT_GT(*first_s, 3.75 + config.controller.stall.stall_time_s);
+  EXPECT_LE(*first_s, 5.0 + config.controller.stall.stall_time_s + 0.1 + 1e-9);
+  EXPECT_DOUBLE_EQ(outputs.back().command.linear_mps, -config.controller.stall.back_off_speed_mps);
+
+  for (const bool turned : {true, false}) {
+    FormationConfig options = config;
+    options.controller.stall.back_off = turned;  // turned with back-off on, or straight with it off
+    for (const ControlOutput& out : drive_in_and_wait(options, turned)) {
+      EXPECT_FALSE(out.diagnostics.stall_back_off);
+      EXPECT_GE(out.command.linear_mps, 0.0);
     }
   }
 }

@@ -298,6 +298,9 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
   c->stall.stall_time_s = r.real("stall_time_s", c->stall.stall_time_s, positive());
   c->stall.stall_distance_m = r.real("stall_distance_m", c->stall.stall_distance_m, positive());
   c->stall.release_distance_m = r.real("stall_release_distance_m", c->stall.release_distance_m, positive());
+  c->stall.back_off = r.boolean("stall_back_off", c->stall.back_off);
+  c->stall.back_off_distance_m = r.real("stall_back_off_distance_m", c->stall.back_off_distance_m, positive());
+  c->stall.back_off_speed_mps = r.real("stall_back_off_speed_mps", c->stall.back_off_speed_mps, positive());
   r.finish();
 }
 

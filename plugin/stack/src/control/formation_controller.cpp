@@ -31,6 +31,13 @@ constexpr double kTurnMargin_rad = 3.0 * M_PI / 180.0;
 // corner into it (5 seeds of 1000).
 constexpr double kReliefTurnBeyondCorners_m = 0.015;
 
+// The own track a backing-off follower may drive back over (OwnTrack): poses 2 cm or 2
+// degrees apart, the newest 300 of them (half a metre of straight track takes 25, a
+// half turn on the spot 90).
+constexpr std::size_t kTrackCapacity = 300;
+constexpr double kTrackSpacing_m = 0.02;
+constexpr double kTrackSpacing_rad = 2.0 * M_PI / 180.0;
+
 // How far beyond what the robot can drive between two cycles its pose in the memory's
 // frame may move before the memory counts it as a jump of the frame and forgets [m, rad]:
 // well above a localisation's noise of a few centimetres and degrees, well below a
@@ -105,6 +112,7 @@ FormationController::FormationController(const FormationConfig& config, RobotInd
       scan_pipeline_(config.scan),
       motion_(config.motion_model, generator_limits(config)),
       recent_returns_(config.controller.return_memory_s, kBrakingHorizon_m),
+      own_track_(kTrackCapacity, kTrackSpacing_m, kTrackSpacing_rad),
       endpoints_(config.formation.robot_count()),
       linked_(config.formation.robot_count(), false),
       stall_relief_(config.controller.stall),
@@ -155,6 +163,7 @@ Pose2 FormationController::track_memory_frame(const ControlInput& input) {
   }
   if (forget) {
     recent_returns_.clear();
+    own_track_.clear();
     held_scan_.forget();
   }
   memory_frame_ = frame;
@@ -211,6 +220,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.free_turn_right_rad = std::numeric_limits<double>::infinity();
   diag.giving_way = false;
   diag.stall_relief = false;
+  diag.stall_back_off = false;
+  diag.back_off_room_m = std::numeric_limits<double>::infinity();
   diag.memory_in_odometry_frame = false;
   diag.remembered_returns = recent_returns_.size();
 
@@ -271,6 +282,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   const LaserScan* scan = nullptr;
   Pose2 T_memory_robot;
   bool giving_way = false;  // followers
+  StallResponse stall = StallResponse::kNone;
   Eigen::Vector2d total_world_N = diag.structure.total_world_N;
   if (is_leader()) {
     // F_L = G_L + SD_L (eq. 6). A planner that cannot go on stops the leader outright:
@@ -294,6 +306,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     diag.damping_world_N = body_damping_force_world(input.own.velocity_world_mps(), config_.gains);
 
     T_memory_robot = track_memory_frame(input);
+    own_track_.record(T_memory_robot);
     scan = &held_scan_.place(*input.scan, T_memory_robot);
     scan_pipeline_.process(*scan, &diag.scan);
     std::optional<LeaderView> leader_view;
@@ -303,7 +316,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
                                T_world_leader.heading_rad - T_world_robot.heading_rad};
     }
     giving_way = options.give_way && gives_way(input, T_world_robot);
-    diag.stall_relief = options.stall_relief && stall_relief_.update(input.now_s, T_world_robot.translation_m, giving_way);
+    if (options.stall_relief) stall = stall_relief_.update(input.now_s, T_world_robot.translation_m, giving_way);
+    diag.stall_relief = stall == StallResponse::kRelief;
     environment_options_.past_walls_push_only_across = diag.stall_relief;
     compute_environment_force(diag.scan.segments_robot, leader_view, environment_options_, &diag.environment);
     diag.environment_world_N = T_world_robot.rotate_to_parent(diag.environment.total_robot_N);
@@ -426,6 +440,35 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
         caps.max_forward_mps = speed_within(diag.free_distance_ahead_m);
       }
     }
+  }
+  // A follower that stalled while giving way backs straight off over its own track, as
+  // far as the track and what the braking limit knows of behind it (remembered returns,
+  // teammates' zones) allow, stop margin off, slowing to stop within that room. A robot
+  // that cannot reverse at all (max_reverse_mps 0) has no room.
+  if (stall == StallResponse::kBackOff) {
+    double room_m = 0.0;
+    if (options.braking_limit && scan != nullptr && config_.motion_limits.max_reverse_mps > 0.0) {
+      const Footprint footprint{options.footprint_length_m, options.footprint_width_m};
+      const double reach_m = config_.controller.stall.back_off_distance_m;
+      mirrored_robot_m_.clear();
+      for (const Eigen::Vector2d& p : obstacles_.points_robot_m) mirrored_robot_m_.emplace_back(-p.x(), p.y());
+      room_m = std::min(own_track_.free_distance_back_m(T_memory_robot, footprint, reach_m, kArcStep_m),
+                        free_arc_length_m(mirrored_robot_m_, 0.0, footprint, reach_m + options.stop_margin_m,
+                                          kArcStep_m) -
+                            options.stop_margin_m);
+    }
+    if (room_m >= kArcStep_m) {
+      const double a = config_.motion_limits.max_linear_accel_mps2;
+      const double speed_mps = std::min({config_.controller.stall.back_off_speed_mps,
+                                         config_.motion_limits.max_reverse_mps, stopping_speed(room_m, a, period_s)});
+      diag.giving_way = giving_way;
+      diag.stall_back_off = true;
+      diag.back_off_room_m = room_m;
+      diag.motion = motion_.back_up(speed_mps, dt_s);
+      out->command = diag.motion.command;
+      return;
+    }
+    stall_relief_.stop_back_off(input.now_s, T_world_robot.translation_m);
   }
   if (giving_way) {
     diag.giving_way = true;

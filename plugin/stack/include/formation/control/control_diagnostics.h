@@ -62,6 +62,12 @@ struct ControlDiagnostics {
   bool giving_way = false;
   /// The follower was stalled and is relieved (ControllerOptions::stall_relief).
   bool stall_relief = false;
+  /// The follower stalled while giving way and backed straight off this cycle
+  /// (StallResponse::kBackOff), with this much of its own track behind it free of
+  /// anything the braking limit knows of, its stop margin taken off [m] (+inf when not
+  /// backing off).
+  bool stall_back_off = false;
+  double back_off_room_m = std::numeric_limits<double>::infinity();
   MotionStep motion;
 };
 

@@ -102,21 +102,31 @@ struct ControllerOptions {
   double give_way_side_m = 1.5;    ///< > 0
   double give_way_speed_mps = 0.05;  ///< >= 0
 
-  /// Stall relief, beyond the paper: a follower held in place (StallRelief: not moved
-  /// stall_distance_m in stall_time_s, and not giving way) is relieved until it is
-  /// release_distance_m from where it stalled. Meanwhile a wall it is past in the
-  /// leader's direction pushes it only across the leader's heading
-  /// (EnvironmentForceOptions::past_walls_push_only_across), and its turn in place stops
-  /// where a corner's bearing reaches a return up to 1.5 cm beyond the corners' circle
-  /// (free_turn_angle_rad's beyond_corners_m), since with those walls no longer pushing it
-  /// back it comes closer to a corner. (At the narrow passage's mouth, the funnel's walls,
-  /// whose ends the follower is past, pushed it back against its links' pull into the
-  /// zone, and it turned on the spot there until the leader's stuck rule stopped the team:
-  /// 51 seeds of 1000. With those walls pushing only across all the time, 985 passed, but
-  /// the followers closed up at the zone and two footprints were inside it together in
-  /// the test suite's shortened narrow passage, seed 1; relieved only once stalled for
-  /// 20 s, 976, no collision, and seed 1 as before, bit for bit. Relieved after 10 s: 986,
-  /// but 7 collisions without the wider turn check.)
+  /// Stall relief, beyond the paper (StallRelief; both parts off when false).
+  /// - A follower held in place (not moved stall_distance_m in stall_time_s, and not
+  ///   giving way) is relieved until it is release_distance_m from where it stalled.
+  ///   Meanwhile a wall it is past in the leader's direction pushes it only across the
+  ///   leader's heading (EnvironmentForceOptions::past_walls_push_only_across), and its
+  ///   turn in place stops where a corner's bearing reaches a return up to 1.5 cm beyond
+  ///   the corners' circle (free_turn_angle_rad's beyond_corners_m), since with those
+  ///   walls no longer pushing it back it comes closer to a corner. (At the narrow
+  ///   passage's mouth, the funnel's walls, whose ends the follower is past, pushed it
+  ///   back against its links' pull into the zone, and it turned on the spot there until
+  ///   the leader's stuck rule stopped the team: 51 seeds of 1000. With those walls
+  ///   pushing only across all the time, 985 passed, but the followers closed up at the
+  ///   zone and two footprints were inside it together in the test suite's shortened
+  ///   narrow passage, seed 1. Relieved after 20 s: 976, no collision; after 10 s: 986,
+  ///   but 7 collisions without the wider turn check; after 12 s with it: 985.)
+  /// - A follower held in place while giving way (stall.back_off) backs straight off, at
+  ///   no more than stall.back_off_speed_mps, over its own track (OwnTrack: ground its
+  ///   footprint covered, as the laser does not see behind), and short of what the braking
+  ///   limit knows of behind it (remembered returns, teammates' zones) by stop_margin_m,
+  ///   until it is stall.back_off_distance_m from where it stalled, gives way no more, or
+  ///   has no room left. It first stops any turn, and its forces take over again after.
+  ///   (The stops left after relief were two followers wedged side by side at the mouth,
+  ///   each nosed in towards the other, neither with room ahead or a free turn: 13 of the
+  ///   15 stops after 12 s. With back-off: 990 of 1000. Needs braking_limit, which keeps
+  ///   the memory frame the track is in.)
   bool stall_relief = true;
   StallReliefOptions stall;
 };

@@ -11,6 +11,7 @@
 #include "formation/control/control_diagnostics.h"
 #include "formation/control/free_arc.h"
 #include "formation/control/held_scan.h"
+#include "formation/control/own_track.h"
 #include "formation/control/recent_returns.h"
 #include "formation/control/stall_relief.h"
 #include "formation/environment/scan_pipeline.h"
@@ -120,8 +121,10 @@ class FormationController {
   ScanPoints obstacles_;  // the braking limit's points, storage reused across cycles
   std::vector<TeammateZone> teammate_zones_;             // this cycle's, storage reused
   std::vector<Eigen::Vector2d> static_returns_robot_m_;  // the scan's returns off those zones
+  std::vector<Eigen::Vector2d> mirrored_robot_m_;  // the braking limit's points, x reversed, for backing off
   MotionGenerator motion_;
   RecentReturns recent_returns_;
+  OwnTrack own_track_;  // in the memory's frame, as recent_returns_
   HeldScan held_scan_;
   // The frame the memory's returns are in, and the robot's pose in it when last used.
   enum class MemoryFrame { kNone, kOdometry, kWorld };
