@@ -17,8 +17,7 @@ struct StallReliefOptions {
   /// Relief lasts until the follower is this far from where it stalled [m], > 0.
   double release_distance_m = 1.0;
   /// Whether a follower that stalls while giving way backs off (StallResponse::kBackOff);
-  /// when false, giving way restarts the stall's clock on every cycle, as waiting its
-  /// turn does not count as a stall.
+  /// when false, waiting its turn never counts as a stall, however long it lasts.
   bool back_off = false;
   /// A back-off ends once the follower is this far from where it began [m], > 0 ...
   double back_off_distance_m = 0.5;
@@ -54,11 +53,11 @@ class StallRelief {
   explicit StallRelief(const StallReliefOptions& options) : options_(options) {}
 
   /// Updates with this cycle's position `p_m` at `now_s` and whether the follower gives way
-  /// this cycle; returns what it is to do this cycle. A time before the anchor's (a clock
-  /// set back) moves the anchor there.
+  /// this cycle; returns what it is to do this cycle. A time before a clock's anchor's (a
+  /// clock set back) moves that anchor there.
   StallResponse update(double now_s, const Eigen::Vector2d& p_m, bool giving_way);
 
-  /// Ends a back-off whose way back is blocked, at `now_s` and `p_m`: the anchor starts
+  /// Ends a back-off whose way back is blocked, at `now_s` and `p_m`: both clocks start
   /// again from there. Does nothing when no back-off is on.
   void stop_back_off(double now_s, const Eigen::Vector2d& p_m);
 

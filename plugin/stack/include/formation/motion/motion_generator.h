@@ -60,9 +60,10 @@ class MotionGenerator {
 
   /// Drives the state straight back, towards (-speed_mps, 0), at the acceleration limits
   /// over `dt_s` [s]; while the state still turns, it brakes to rest first, so that the
-  /// robot backs along the line it faces. `speed_mps` [m/s] >= 0 bounds the reverse speed in place of the
-  /// limits' max_reverse_mps: the caller has checked the way back (a follower backing off
-  /// over its own track, StallRelief), and bounds it by the robot's own reverse limit.
+  /// robot backs along the line it faces. `speed_mps` [m/s] >= 0 bounds the reverse speed
+  /// in place of the limits' max_reverse_mps: the caller has checked the way back (a
+  /// follower backing off over its own track, StallRelief), and bounds it by the robot's
+  /// own reverse limit.
   MotionStep back_up(double speed_mps, double dt_s);
 
   /// Sets the state, for instance to the measured velocity when a robot is taken over.
