@@ -306,7 +306,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     diag.damping_world_N = body_damping_force_world(input.own.velocity_world_mps(), config_.gains);
 
     T_memory_robot = track_memory_frame(input);
-    own_track_.record(T_memory_robot);
+    // The own track is read only by a back-off.
+    if (options.stall_relief && options.stall.back_off) own_track_.record(T_memory_robot);
     scan = &held_scan_.place(*input.scan, T_memory_robot);
     scan_pipeline_.process(*scan, &diag.scan);
     std::optional<LeaderView> leader_view;
