@@ -43,8 +43,7 @@ StallResponse StallRelief::update(double now_s, const Eigen::Vector2d& p_m, bool
 void StallRelief::stop_back_off(double now_s, const Eigen::Vector2d& p_m) {
   if (!back_off_from_m_) return;
   back_off_from_m_.reset();
-  restart_clocks();
-  stalled(&relief_anchor_, now_s, p_m, false);
+  stalled(&relief_anchor_, now_s, p_m, false);  // a clock that does not run restarts here
   stalled(&back_off_anchor_, now_s, p_m, false);
 }
 
