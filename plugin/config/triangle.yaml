@@ -70,6 +70,7 @@ controller:
   footprint_length_m: 0.51
   footprint_width_m: 0.50
   stop_margin_m: 0.15
+  actuator_time_constant_s: 0.15  # the wheels' lag behind a command, allowed for in the yaw-rate limit
   teammate_position_sigmas: 3.0  # a teammate's zone's margin: at least this many sigma of the two estimates' error
   return_memory_s: 3.0     # returns out of the laser's view count for this long
   give_way: true           # a follower slows while an earlier-listed follower is beside it

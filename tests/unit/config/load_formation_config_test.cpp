@@ -68,7 +68,7 @@ gains: {spring_stiffness_N_per_m: 12.5}
 environment: {corridor_angle_threshold_deg: 30}
 motion_limits: {max_angular_deg_per_s: 90}
 controller: {stale_teammate_policy: drop_links, control_period_s: 0.3, teammate_position_sigmas: 2,
-             return_memory_s: 1.5}
+             return_memory_s: 1.5, actuator_time_constant_s: 0.3}
 scan: {outlier_filter: {kind: statistical, mean_k: 5}}
 )"), "team.yaml");
   EXPECT_EQ(config.gains.spring_stiffness_N_per_m, 12.5);
@@ -78,6 +78,7 @@ scan: {outlier_filter: {kind: statistical, mean_k: 5}}
   EXPECT_EQ(config.controller.control_period_s, 0.3);
   EXPECT_EQ(config.controller.teammate_position_sigmas, 2.0);
   EXPECT_EQ(config.controller.return_memory_s, 1.5);
+  EXPECT_EQ(config.controller.actuator_time_constant_s, 0.3);
   EXPECT_EQ(config.scan.outlier_filter.kind, OutlierFilterKind::kStatistical);
   EXPECT_EQ(config.scan.outlier_filter.mean_k, 5);
 }
@@ -150,6 +151,8 @@ TEST(LoadFormationConfigRejects, OutOfRangeValues) {
                   {"controller.teammate_position_sigmas", "must be >= 0", "-1"});
   expect_rejected(with("controller: {return_memory_s: -2}\n"),
                   {"controller.return_memory_s", "must be >= 0", "-2"});
+  expect_rejected(with("controller: {actuator_time_constant_s: -0.15}\n"),
+                  {"controller.actuator_time_constant_s", "must be >= 0", "-0.15"});
 }
 
 TEST(LoadFormationConfig, PlannerOptionsAreRead) {

@@ -9,6 +9,7 @@
 
 #include "formation/common/angle.h"
 #include "formation/config/load_formation_config.h"
+#include "harness/sim/diff_drive_robot.h"
 #include "harness/sim/segment_world.h"
 
 namespace formation {
@@ -472,30 +473,77 @@ TEST(BrakingLimit, ARobotHoldsItsArcRatherThanTurnOntoOneItCannotStopOn) {
   }
 }
 
-// A teammate 0.75 m to the left, level with the robot: its widened footprint (0.40 m half
+// A teammate 0.71 m to the left, level with the robot: its widened footprint (0.40 m half
 // width) comes within the robot's corners' circle (0.357 m), so a strong pull to the left
-// turns the robot only as fast as stops it before a corner swings into it.
+// turns the robot only as fast as stops it 3 degrees before a corner swings into it, going
+// on for a control period and the actuators' time constant, then braking at the angular
+// acceleration limit: w (T + tau) + w^2 / (2 alpha) = free angle - 3 degrees.
 TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
-  const FormationConfig config = triangle_config();
+  const FormationConfig config = triangle_without_rear_link();
   auto team = team_at_rest(config, Pose2{}, 1.0);
   team[2]->T_world_robot = Pose2{{-1.2, -0.9}, 0.0};
-  team[1]->T_world_robot = Pose2{{-1.2, -0.15}, 0.0};
+  team[1]->T_world_robot = Pose2{{-1.2, -0.19}, 0.0};
   team[0]->T_world_robot = Pose2{{-1.2, 3.0}, M_PI / 2.0};  // the leader pulls it to the left
   FormationController controller(config, 2);
   ControlOutput out;
   const LaserScan scan = empty_scan(1.0);
   controller.step(input_for(2, team, &scan, 1.0), &out);
   ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
-  EXPECT_LT(out.diagnostics.free_turn_left_rad, M_PI / 2.0);
+  const double free_rad = out.diagnostics.free_turn_left_rad;
+  EXPECT_LT(free_rad, M_PI / 2.0);
   EXPECT_LT(out.diagnostics.free_turn_right_rad, M_PI / 2.0);
-  double turned = 0.0;
+  const double alpha = config.motion_limits.max_angular_accel_radps2;
+  const double aT = alpha * (config.controller.control_period_s + config.controller.actuator_time_constant_s);
+  const double cap_radps = std::sqrt(aT * aT + 2.0 * alpha * (free_rad - deg_to_rad(3.0))) - aT;
+  // Held in place (the robots do not move here), the pull stays and the turn rate rises
+  // to the cap, never above it.
   for (const ControlOutput& later : run_cycles(&controller, 2, team, scan, 1.1, 39)) {
-    turned += later.command.angular_radps * 0.1;
+    EXPECT_LE(later.command.angular_radps, cap_radps + 1e-9);
     out = later;
   }
-  // Held in place (the robots do not move here), it never turns its corner into the
-  // teammate: the commands add up to less than the free angle.
-  EXPECT_LT(turned, out.diagnostics.free_turn_left_rad + 1e-9);
+  EXPECT_NEAR(out.command.angular_radps, cap_radps, 1e-9);
+}
+
+// A teammate 0.75 m beside, the robot free to turn: a simulated Pioneer whose wheels lag
+// the command by 0.15 s (harness::DiffDriveRobot, held in place: only its turn is driven)
+// stops its turn in place before a corner meets the teammate's zone when the braking
+// limit allows for the lag, and swings into it when it does not. Turning on the spot, the
+// free angle shrinks by the angle turned, so the turn must stay below the first one.
+TEST(BrakingLimit, TurningInPlaceAllowsForTheActuatorsLag) {
+  const auto turned_into_free_angle = [](double assumed_time_constant_s) {
+    FormationConfig config = triangle_without_rear_link();
+    config.controller.actuator_time_constant_s = assumed_time_constant_s;
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    team[2]->T_world_robot = Pose2{{-1.2, -0.9}, 0.0};
+    team[1]->T_world_robot = Pose2{{-1.2, -0.15}, 0.0};
+    team[0]->T_world_robot = Pose2{{-1.2, 3.0}, M_PI / 2.0};
+    harness::DriveModel drive;
+    drive.actuator_time_constant_s = 0.15;
+    drive.limits = config.motion_limits;
+    harness::DiffDriveRobot robot(team[2]->T_world_robot, drive);
+    FormationController controller(config, 2);
+    const LaserScan scan = empty_scan(1.0);
+    double first_free_rad = -1.0;
+    for (int k = 0; k < 40; ++k) {
+      const double now = 1.0 + 0.1 * k;
+      for (auto& state : team) state->stamp_s = now;
+      team[2]->T_world_robot = robot.pose();
+      team[2]->angular_velocity_radps = robot.velocity().angular_radps;
+      LaserScan stamped = scan;
+      stamped.stamp_s = now;
+      ControlOutput out;
+      controller.step(input_for(2, team, &stamped, now), &out);
+      EXPECT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+      if (k == 0) first_free_rad = out.diagnostics.free_turn_left_rad;
+      robot.command({0.0, out.command.angular_radps});
+      for (int i = 0; i < 10; ++i) robot.step(0.01);
+    }
+    for (int i = 0; i < 300; ++i) robot.step(0.01);  // the turn runs out
+    EXPECT_LT(first_free_rad, M_PI / 2.0);
+    return wrap_angle(robot.pose().heading_rad) / first_free_rad;
+  };
+  EXPECT_LT(turned_into_free_angle(0.15), 1.0);
+  EXPECT_GT(turned_into_free_angle(0.0), 1.0);
 }
 
 // A wall 2 cm beside the robot's left front, seen, then out of the laser's view once the

@@ -287,6 +287,7 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
   c->footprint_length_m = r.real("footprint_length_m", c->footprint_length_m, positive());
   c->footprint_width_m = r.real("footprint_width_m", c->footprint_width_m, positive());
   c->stop_margin_m = r.real("stop_margin_m", c->stop_margin_m, non_negative());
+  c->actuator_time_constant_s = r.real("actuator_time_constant_s", c->actuator_time_constant_s, non_negative());
   c->teammate_position_sigmas = r.real("teammate_position_sigmas", c->teammate_position_sigmas, non_negative());
   c->return_memory_s = r.real("return_memory_s", c->return_memory_s, non_negative());
   c->give_way = r.boolean("give_way", c->give_way);

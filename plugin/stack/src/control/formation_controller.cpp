@@ -398,8 +398,12 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
                                                   kTurnStep_rad, beyond_corners_m);
     diag.free_turn_right_rad = free_turn_angle_rad(obstacles_.points_robot_m, -1.0, footprint, kTurnHorizon_rad,
                                                    kTurnStep_rad, beyond_corners_m);
-    caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, period_s);
-    caps.max_right_radps = stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, period_s);
+    // The turn goes on for a control period and, as the actuators lag the command, their
+    // time constant, before it brakes.
+    const double turn_on_s = period_s + options.actuator_time_constant_s;
+    caps.max_left_radps = stopping_speed(std::max(0.0, diag.free_turn_left_rad - kTurnMargin_rad), alpha, turn_on_s);
+    caps.max_right_radps =
+        stopping_speed(std::max(0.0, diag.free_turn_right_rad - kTurnMargin_rad), alpha, turn_on_s);
     const auto speed_within = [&](double free_m) {
       return stopping_speed(std::max(0.0, free_m - options.stop_margin_m), a, period_s);
     };

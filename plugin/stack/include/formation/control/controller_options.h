@@ -51,9 +51,10 @@ struct ControllerOptions {
   /// two estimates' error when larger, and stretched along the teammate's heading over the
   /// way it goes before it can have stopped: on at its reported speed for the report's age
   /// and a control period, then braking at a (two followers closing head-on each braked
-  /// for a still obstacle). The yaw rate is held likewise, at the angular acceleration
-  /// limit, to what stops a turn in place 3 degrees before a corner meets one of those
-  /// points (free_turn_angle_rad). And a robot faster than a T does not turn onto a new
+  /// for a still obstacle). The yaw rate is held likewise, turning on for a control period
+  /// and `actuator_time_constant_s`, then braking at the angular acceleration limit, to
+  /// what stops a turn in place 3 degrees before a corner meets one of those points
+  /// (free_turn_angle_rad). And a robot faster than a T does not turn onto a new
   /// arc it could not stop on from v - a T, the least speed it can have next cycle, while
   /// the arc it is on is longer: it holds its curvature (with 200 ms radio and drifting
   /// estimates, followers at 0.6 m/s turned towards a teammate their laser showed 0.7 m
@@ -69,6 +70,17 @@ struct ControllerOptions {
   double footprint_width_m = 0.50;
   /// Free distance kept in front of the footprint when stopped [m], >= 0.
   double stop_margin_m = 0.15;
+  /// The time constant the braking limit allows for in the robot's actuators [s], >= 0:
+  /// the wheels follow a command as a first-order lag with it, so a robot told to slow
+  /// goes on turning faster than told for about that long. The yaw rate's limit counts it
+  /// as time the turn goes on before braking (control period plus this), the forward
+  /// speed's does not: its stop margin (0.15 m) is above the way the lag adds at the
+  /// fastest speed (0.7 m/s x 0.15 s = 0.105 m), whereas the turn's 3-degree margin is far
+  /// below it (1.5 rad/s x 0.15 s = 13 degrees). (Without it, a follower of the five-robot
+  /// three corridors, seed 1, relieved after 12 s, turned on the spot into a wall: the
+  /// commanded turn stopped short of it, but the robot turned at 0.56 rad/s when told
+  /// 0.17.) 0.15 s: the harness's simulated Pioneer (scenario robot.actuator_time_constant_s).
+  double actuator_time_constant_s = 0.15;
   /// How many standard deviations of the error between this robot's position estimate and
   /// a teammate's widen that teammate's zone in the braking limit, >= 0: the zone's margin
   /// is the larger of `stop_margin_m` and k sqrt(s_own^2 + s_teammate^2), from the states'
