@@ -79,10 +79,10 @@ controller:
   give_way_side_m: 1.5
   give_way_speed_mps: 0.05
   stall_relief: true       # a follower held in place is pushed only across by walls it is past
-  stall_time_s: 20.0       # ... once it has not moved stall_distance_m in this long
+  stall_time_s: 12.0       # ... once it has not moved stall_distance_m in this long
   stall_distance_m: 0.25
   stall_release_distance_m: 1.0  # ... until it is this far from where it stalled
-  stall_back_off: false    # a follower stalled while giving way backs straight off over its own track
+  stall_back_off: true     # a follower stalled while giving way backs straight off over its own track
   stall_back_off_distance_m: 0.5  # ... this far at most
   stall_back_off_speed_mps: 0.1
 

@@ -245,7 +245,7 @@ TEST(LoadFormationConfigRejects, BadShapes) {
 TEST(LoadFormationConfig, ReadsTheStallReliefOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
   EXPECT_TRUE(defaults.controller.stall_relief);
-  EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_time_s, 20.0);
+  EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_time_s, 12.0);
   EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_distance_m, 0.25);
   EXPECT_DOUBLE_EQ(defaults.controller.stall.release_distance_m, 1.0);
   const FormationConfig config = parse_formation_config(
@@ -263,13 +263,13 @@ TEST(LoadFormationConfig, ReadsTheStallReliefOptions) {
 
 TEST(LoadFormationConfig, ReadsTheStallBackOffOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
-  EXPECT_FALSE(defaults.controller.stall.back_off);
+  EXPECT_TRUE(defaults.controller.stall.back_off);
   EXPECT_DOUBLE_EQ(defaults.controller.stall.back_off_distance_m, 0.5);
   EXPECT_DOUBLE_EQ(defaults.controller.stall.back_off_speed_mps, 0.1);
   const FormationConfig config = parse_formation_config(
-      with("controller: {stall_back_off: true, stall_back_off_distance_m: 0.3, stall_back_off_speed_mps: 0.05}\n"),
+      with("controller: {stall_back_off: false, stall_back_off_distance_m: 0.3, stall_back_off_speed_mps: 0.05}\n"),
       "team.yaml");
-  EXPECT_TRUE(config.controller.stall.back_off);
+  EXPECT_FALSE(config.controller.stall.back_off);
   EXPECT_DOUBLE_EQ(config.controller.stall.back_off_distance_m, 0.3);
   EXPECT_DOUBLE_EQ(config.controller.stall.back_off_speed_mps, 0.05);
   expect_rejected(with("controller: {stall_back_off_distance_m: 0}\n"),

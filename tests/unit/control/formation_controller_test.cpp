@@ -278,7 +278,7 @@ TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
       ASSERT_EQ(d.safe_stop, SafeStopReason::kNone);
       ASSERT_FALSE(d.giving_way);
       ASSERT_EQ(d.environment.influential.size(), 1u) << k;
-      // Relieved from the first cycle more than stall_time_s (20 s) after the first.
+      // Relieved from the first cycle more than stall_time_s (12 s) after the first.
       const bool relieved = relief_on && 0.1 * k > config.controller.stall.stall_time_s + 1e-9;
       ASSERT_EQ(d.stall_relief, relieved) << k;
       if (relieved) {
@@ -293,7 +293,7 @@ TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
 
 // 'right' drives 1 m straight in along world x, 2 cm a cycle, to x = 0 and stays there,
 // giving way to 'left' 1 m beside it; then it turns a quarter turn on the spot, or not.
-// Left as it is, it stalls while giving way and, 20 s on, backs off: straight back, at the
+// Left as it is, it stalls while giving way and, 12 s on, backs off: straight back, at the
 // 0.1 m/s the options allow, over the half metre of its own track the back-off may use.
 // Turned, its back faces ground its footprint never covered, so it does not back off; nor
 // with back-off turned off.
@@ -314,8 +314,8 @@ std::vector<ControlOutput> drive_in_and_wait(const FormationConfig& config, bool
 }
 
 TEST(StallRelief, AFollowerStalledWhileGivingWayBacksOffOverItsOwnTrack) {
-  FormationConfig config = triangle_config();
-  config.controller.stall.back_off = true;  // off by default
+  const FormationConfig config = triangle_config();
+  ASSERT_TRUE(config.controller.stall.back_off);  // on by default
   const std::vector<ControlOutput> outputs = drive_in_and_wait(config, false);
   std::optional<double> first_s;
   for (int k = 0; k < 300; ++k) {
@@ -336,7 +336,7 @@ TEST(StallRelief, AFollowerStalledWhileGivingWayBacksOffOverItsOwnTrack) {
     EXPECT_TRUE(d.motion.state.angular_radps == 0.0 || d.motion.state.linear_mps == 0.0) << k;
   }
   // Its clock last restarted in the last 0.25 m of its way in (from t = 3.75 s to 5 s), and
-  // it backs off on the first cycle more than 20 s after that.
+  // it backs off on the first cycle more than stall_time_s (12 s) after that.
   ASSERT_TRUE(first_s.has_value());
   EXPECT_GT(*first_s, 3.75 + config.controller.stall.stall_time_s);
   EXPECT_LE(*first_s, 5.0 + config.controller.stall.stall_time_s + 0.1 + 1e-9);

@@ -129,7 +129,7 @@ struct ControllerOptions {
   ///   zone and two footprints were inside it together in the test suite's shortened
   ///   narrow passage, seed 1. Relieved after 20 s: 976, no collision; after 10 s: 986,
   ///   but 7 collisions without the wider turn check; after 12 s with it: 985.)
-  /// - Off by default: a follower held in place while giving way (stall.back_off) backs straight off, at
+  /// - A follower held in place while giving way (stall.back_off) backs straight off, at
   ///   no more than stall.back_off_speed_mps, over its own track (OwnTrack: ground its
   ///   footprint covered, as the laser does not see behind), and short of what the braking
   ///   limit knows of behind it (remembered returns, teammates' zones) by stop_margin_m,
@@ -138,11 +138,10 @@ struct ControllerOptions {
   ///   Needs braking_limit, which keeps the memory frame the track is in. (The stops left
   ///   after relief after 12 s were two followers wedged side by side at the mouth, each
   ///   nosed in towards the other, neither with room ahead or a free turn: 13 of 15. With
-  ///   back-off and relief after 12 s, 990 of 1000 and no collision in each of the three
-  ///   experiments; after 20 s, 974. Not the default: relief after 12 s let a follower of
-  ///   the five-robot three corridors, seed 1, turn on the spot into a wall: the braking
-  ///   limit held the commanded turn to one that stops short of it, but the robot's
-  ///   actuators lag the command (README, "Measured").)
+  ///   back-off and relief after 12 s, 990 of 1000; after 20 s, 974. Relief after 12 s
+  ///   became the default once the turn's limit allowed for the actuators' lag
+  ///   (actuator_time_constant_s): before, a follower of the five-robot three corridors,
+  ///   seed 1, relieved after 12 s, turned on the spot into a wall.)
   bool stall_relief = true;
   StallReliefOptions stall;
 };

@@ -11,14 +11,14 @@ namespace formation {
 /// positions in any fixed frame (the controller gives the localisation's world frame).
 struct StallReliefOptions {
   /// A follower that has not moved stall_distance_m within this long is stalled [s], > 0.
-  double stall_time_s = 20.0;
+  double stall_time_s = 12.0;
   /// ... this far [m], > 0.
   double stall_distance_m = 0.25;
   /// Relief lasts until the follower is this far from where it stalled [m], > 0.
   double release_distance_m = 1.0;
   /// Whether a follower that stalls while giving way backs off (StallResponse::kBackOff);
   /// when false, waiting its turn never counts as a stall, however long it lasts.
-  bool back_off = false;
+  bool back_off = true;
   /// A back-off ends once the follower is this far from where it began [m], > 0 ...
   double back_off_distance_m = 0.5;
   /// ... and goes no faster than this [m/s], > 0.
