@@ -45,11 +45,12 @@ constexpr double kTrackSpacing_rad = 2.0 * M_PI / 180.0;
 constexpr double kMemoryJump_m = 0.25;
 constexpr double kMemoryJump_rad = 20.0 * M_PI / 180.0;
 
-// The speed v that stops within `room` when the robot goes on at v for one control period
-// `period_s` [s] before it decelerates at `deceleration`: v T + v^2 / (2 a) = room. Linear
-// (room m, a m/s^2, v m/s) or angular (rad, rad/s^2, rad/s).
-double stopping_speed(double room, double deceleration, double period_s) {
-  const double aT = deceleration * period_s;
+// The speed v that stops within `room` when the robot goes on at v for `on_for_s` [s] (a
+// control period; for a turn, plus the actuators' time constant) before it decelerates at
+// `deceleration`: v T + v^2 / (2 a) = room. Linear (room m, a m/s^2, v m/s) or angular
+// (rad, rad/s^2, rad/s).
+double stopping_speed(double room, double deceleration, double on_for_s) {
+  const double aT = deceleration * on_for_s;
   return std::sqrt(aT * aT + 2.0 * deceleration * room) - aT;
 }
 
