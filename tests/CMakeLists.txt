@@ -37,6 +37,7 @@ if(FORMATION_BUILD_TESTS)
     unit/control/free_arc_test.cpp
     unit/control/held_scan_test.cpp
     unit/control/own_track_test.cpp
+    unit/control/pipeline_stages_test.cpp
     unit/control/stall_relief_test.cpp
     unit/control/recent_returns_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)

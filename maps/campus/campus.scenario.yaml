@@ -14,7 +14,6 @@ duration_s: 900
 physics_step_ms: 10
 control_period_ms: 100
 laser: {field_of_view_deg: 180, resolution_deg: 1.0, max_range_m: 8.0, noise_sigma_m: 0.01, forward_m: 0.16}
-robot: {length_m: 0.51, width_m: 0.50, actuator_time_constant_s: 0.15}
 localisation: {position_sigma_m: 0.01, heading_sigma_deg: 0.5}
 radio: {latency_ms: 20, loss: 0.0}
 people:

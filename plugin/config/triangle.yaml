@@ -42,49 +42,53 @@ environment:
   max_segment_force_N: 40.0
   max_environment_force_N: 40.0
 
-motion_model:        # Pioneer 3-AT
-  mass_kg: 12.0
-  wheel_radius_m: 0.1075
-  half_track_m: 0.2
-  moment_arm_m: 0.05
-  viscous_friction_Ns: 0.645
-  inertial_coefficient_per_m2: 83.33
-
-motion_limits:
-  max_forward_mps: 0.7
-  max_reverse_mps: 0.3
-  max_angular_deg_per_s: 86.0
-  max_linear_accel_mps2: 0.5
-  max_angular_accel_deg_per_s2: 115.0
-  deadband_linear_mps: 0.05
-  deadband_angular_deg_per_s: 2.9
+robot:               # a Pioneer 3-AT: the controller drives it, the simulator moves it, the verifier checks it
+  footprint: {length_m: 0.51, width_m: 0.50}
+  actuator_time_constant_s: 0.15  # the wheels' lag behind a command
+  dynamics:          # the motion generator's model (eq. 10-11)
+    mass_kg: 12.0
+    wheel_radius_m: 0.1075
+    half_track_m: 0.2
+    moment_arm_m: 0.05
+    viscous_friction_Ns: 0.645
+    inertial_coefficient_per_m2: 83.33
+  limits:
+    max_forward_mps: 0.7
+    max_reverse_mps: 0.3
+    max_angular_deg_per_s: 86.0
+    max_linear_accel_mps2: 0.5
+    max_angular_accel_deg_per_s2: 115.0
+    deadband_linear_mps: 0.05
+    deadband_angular_deg_per_s: 2.9
 
 controller:
   control_period_s: 0.1
-  teammate_timeout_s: 1.0
-  scan_timeout_s: 0.5
-  stale_teammate_policy: brake
   max_total_force_N: 40.0
   drive_backward: false    # the laser sees ahead only: forward speed >= 0
-  braking_limit: true      # forward speed <= what stops short of the nearest return ahead or on its arc
-  footprint_length_m: 0.51
-  footprint_width_m: 0.50
-  stop_margin_m: 0.15
-  actuator_time_constant_s: 0.15  # the wheels' lag behind a command, allowed for in the yaw-rate limit
-  teammate_position_sigmas: 3.0  # a teammate's zone's margin: at least this many sigma of the two estimates' error
-  return_memory_s: 3.0     # returns out of the laser's view count for this long
-  give_way: true           # a follower slows while an earlier-listed follower is beside it
-  give_way_ahead_m: 0.8
-  give_way_behind_m: 0.6
-  give_way_side_m: 1.5
-  give_way_speed_mps: 0.05
-  stall_relief: true       # a follower held in place is pushed only across by walls it is past
-  stall_time_s: 12.0       # ... once it has not moved stall_distance_m in this long
-  stall_distance_m: 0.25
-  stall_release_distance_m: 1.0  # ... until it is this far from where it stalled
-  stall_back_off: true     # a follower stalled while giving way backs straight off over its own track
-  stall_back_off_distance_m: 0.5  # ... this far at most
-  stall_back_off_speed_mps: 0.1
+  inputs:
+    teammate_timeout_s: 1.0
+    scan_timeout_s: 0.5
+    stale_teammate_policy: brake
+  governor:
+    braking_limit:         # speeds that stop the footprint short of every return, remembered return and teammate
+      enabled: true
+      stop_margin_m: 0.15
+      teammate_position_sigmas: 3.0  # a teammate's zone's margin: at least this many sigma of the two estimates' error
+      return_memory_s: 3.0           # returns out of the laser's view count for this long
+    give_way:              # a follower slows while an earlier-listed follower is beside it
+      enabled: true
+      ahead_m: 0.8
+      behind_m: 0.6
+      side_m: 1.5
+      speed_mps: 0.05
+    stall_relief:          # a follower held in place is pushed only across by walls it is past
+      enabled: true
+      stall_time_s: 12.0       # ... once it has not moved stall_distance_m in this long
+      stall_distance_m: 0.25
+      release_distance_m: 1.0  # ... until it is this far from where it stalled
+      back_off: true           # a follower stalled while giving way backs straight off over its own track
+      back_off_distance_m: 0.5 # ... this far at most
+      back_off_speed_mps: 0.1
 
 attraction:            # straight-line G_L, where the way is clear
   gain_N_per_m: 10.0
@@ -112,9 +116,6 @@ planner:               # the leader's planner-reactor: E*, D* Lite, ND
   stuck_distance_m: 0.25
   nd:
     sector_count: 180
-    front_m: 0.255
-    back_m: 0.255
-    half_width_m: 0.25
     security_distance_m: 0.4
     discontinuity_m: 0.7
     max_range_m: 4.0

@@ -2,13 +2,21 @@
 # no Player: the harness and the Player driver both link it, so there is one controller.
 add_library(formation_stack SHARED
   src/config/load_formation_config.cpp
+  src/control/braking_limit.cpp
   src/control/control_diagnostics.cpp
+  src/control/environment_stage.cpp
   src/control/formation_controller.cpp
   src/control/free_arc.cpp
+  src/control/give_way.cpp
   src/control/held_scan.cpp
+  src/control/input_check.cpp
+  src/control/memory_frame.cpp
   src/control/own_track.cpp
   src/control/recent_returns.cpp
+  src/control/robot_cycle.cpp
+  src/control/safety_governor.cpp
   src/control/stall_relief.cpp
+  src/control/structure_stage.cpp
   src/control/leader_attraction.cpp
   src/control/straight_line_attraction.cpp
   src/environment/environment_force.cpp

@@ -173,7 +173,7 @@ void BM_EnvironmentForce(benchmark::State& state) {
 }
 
 void BM_MotionGenerator(benchmark::State& state) {
-  MotionGenerator generator(scene().config.motion_model, scene().config.motion_limits);
+  MotionGenerator generator(scene().config.robot.dynamics, scene().config.robot.limits);
   for (auto _ : state) {
     benchmark::DoNotOptimize(generator.advance({2.0, 0.5}, 0.1));
   }

@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   input.team = team;
   formation::ControlOutput out;
   controller.step(input, &out);
-  const formation::MotionLimits& l = config.motion_limits;
+  const formation::MotionLimits& l = config.robot.limits;
   const double v = out.command.linear_mps, w = out.command.angular_radps;
   if (!std::isfinite(v) || !std::isfinite(w) || v > l.max_forward_mps + 1e-9 || v < -l.max_reverse_mps - 1e-9 ||
       std::abs(w) > l.max_angular_radps + 1e-9) {

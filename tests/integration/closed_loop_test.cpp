@@ -9,6 +9,7 @@
 #include "formation/config/load_formation_config.h"
 #include "harness/sim/kinematic_formation_run.h"
 #include "harness/sim/narrowing_corridor.h"
+#include "formation/robot/robot_model.h"
 #include "harness/sim/pioneer_3at.h"
 
 namespace formation {
@@ -52,7 +53,7 @@ RunSummary run(double narrow_m) {
 }
 
 void expect_squeeze(const RunSummary& summary, double narrow_m) {
-  const double circumradius_m = harness::pioneer_3at_circumradius_m();
+  const double circumradius_m = formation::RobotModel{}.footprint.circumradius_m();
   EXPECT_TRUE(summary.goal_reached) << narrow_m;
   EXPECT_GT(summary.min_clearance_m, circumradius_m) << narrow_m;
   // Inside the narrow part the followers are closer together than the corridor is wide.
@@ -67,7 +68,7 @@ void expect_recovery(const RunSummary& summary, double narrow_m) {
 
 TEST(ClosedLoop, TriangleSqueezesThroughANarrowCorridor) { expect_squeeze(run(1.6), 1.6); }
 
-// Giving way judged along the leader's heading (controller.give_way) holds the right
+// Giving way judged along the leader's heading (controller.governor.give_way.enabled) holds the right
 // follower behind the left one until they are 1.5 m apart side by side, so in this ideal
 // loop the shape is still 0.32 m off when the leader reaches the goal, 10 m past the
 // narrowing. Judged along each follower's own heading this passed, and the narrow passage

@@ -76,7 +76,7 @@ TEST(Radio, SilentRobotNeitherSendsNorReceives) {
 }
 
 TEST(DiffDriveRobot, FailedMotorsIgnoreCommandsAndBrakeToRest) {
-  DiffDriveRobot robot(formation::Pose2{}, DriveModel{});
+  DiffDriveRobot robot(formation::Pose2{}, formation::RobotModel{});
   robot.command({0.5, 0.0});
   for (int k = 0; k < 300; ++k) robot.step(0.01);
   ASSERT_GT(robot.velocity().linear_mps, 0.4);

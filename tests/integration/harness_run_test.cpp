@@ -11,6 +11,7 @@
 #include "harness/run/experiment_runner.h"
 #include "harness/run/run_outputs.h"
 #include "harness/scenario/load_scenario.h"
+#include "harness/verify/collision_world.h"
 
 namespace harness {
 namespace {
@@ -35,9 +36,28 @@ TEST(HarnessRun, DefaultScenarioIsCollisionFreeAndReachesTheGoal) {
   ASSERT_EQ(r.robots.size(), 3u);
   for (const RobotFigures& f : r.robots) {
     EXPECT_GT(f.path_length_m, 20.0);
-    EXPECT_LE(f.max_v_mps, scenario.drive.limits.max_forward_mps + 1e-12);
+    EXPECT_LE(f.max_v_mps, scenario.formation.robot.limits.max_forward_mps + 1e-12);
   }
   EXPECT_EQ(r.trajectory.size(), 3u * r.control_cycles);
+}
+
+// One robot model: the footprint the formation config gives is the one the run simulates
+// and verifies, as it is the one the governor keeps clear.
+TEST(HarnessRun, TheVerifierChecksTheFormationConfigsFootprint) {
+  Scenario scenario = load_scenario(kDefault);
+  scenario.duration_s = 3.0;
+  scenario.formation.robot.footprint = {0.8, 0.6};
+  const RunResult r = run_scenario(scenario);
+  const CollisionWorld walls(scenario.world_map, 1.0);
+  std::size_t checked = 0;
+  for (const TrajectorySample& sample : r.trajectory) {
+    // The first cycle comes before any measured step; the end, off a cycle, is bounded only.
+    if (sample.time_s < 0.05 || sample.time_s > scenario.duration_s - 1e-9) continue;
+    EXPECT_NEAR(sample.clearance_m, walls.clearance_m(place({0.8, 0.6}, sample.pose)), 1e-9) << sample.time_s;
+    EXPECT_GT(std::abs(sample.clearance_m - walls.clearance_m(place({0.51, 0.50}, sample.pose))), 0.04);
+    ++checked;
+  }
+  EXPECT_GT(checked, 50u);
 }
 
 TEST(HarnessRun, SameSeedGivesTheSameTrajectoryFileByteForByte) {
@@ -61,13 +81,13 @@ TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   // the leader drives into it once the braking-distance limit is off.
   scenario.leader_planner = LeaderPlanner::kStraightLine;
   scenario.goal_world_m = {12.0, 2.5};  // beyond the wall, still inside the map
-  scenario.formation.controller.braking_limit = false;
+  scenario.formation.controller.governor.braking_limit.enabled = false;
   const RunResult r = run_scenario(scenario);
   EXPECT_FALSE(r.collision_free);
   EXPECT_NE(r.collision_description.find("leader"), std::string::npos) << r.collision_description;
   EXPECT_EQ(r.min_clearance_m, 0.0);
   // With the limit, the leader's own scan stops it short of the wall.
-  scenario.formation.controller.braking_limit = true;
+  scenario.formation.controller.governor.braking_limit.enabled = true;
   const RunResult braked = run_scenario(scenario);
   EXPECT_TRUE(braked.collision_free) << braked.collision_description;
   EXPECT_GT(braked.min_clearance_m, 0.0);

@@ -9,6 +9,7 @@
 #include "formation/planning/planner_reactor.h"
 #include "harness/sim/corridor_with_door.h"
 #include "harness/sim/kinematic_formation_run.h"
+#include "formation/robot/robot_model.h"
 #include "harness/sim/pioneer_3at.h"
 
 namespace formation {
@@ -57,13 +58,13 @@ formation:
 TEST(LeaderNavigation, LeaderWithAFollowerFindsTheDoorOnAKnownMap) {
   const Outcome o = drive_through_the_door(column(), true);
   EXPECT_EQ(o.status, AttractionStatus::kGoalReached) << to_string(o.status) << " at " << o.time_s << " s";
-  EXPECT_GT(o.min_clearance_m, harness::pioneer_3at_circumradius_m());
+  EXPECT_GT(o.min_clearance_m, formation::RobotModel{}.footprint.circumradius_m());
 }
 
 TEST(LeaderNavigation, LeaderWithAFollowerFindsTheDoorOnAnUnknownMap) {
   const Outcome o = drive_through_the_door(column(), false);
   EXPECT_EQ(o.status, AttractionStatus::kGoalReached) << to_string(o.status) << " at " << o.time_s << " s";
-  EXPECT_GT(o.min_clearance_m, harness::pioneer_3at_circumradius_m());
+  EXPECT_GT(o.min_clearance_m, formation::RobotModel{}.footprint.circumradius_m());
 }
 
 TEST(LeaderNavigation, TriangleFollowsItsLeaderThroughTheDoorOnAKnownMap) {
@@ -71,7 +72,7 @@ TEST(LeaderNavigation, TriangleFollowsItsLeaderThroughTheDoorOnAKnownMap) {
       load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
   const Outcome o = drive_through_the_door(config, true);
   EXPECT_EQ(o.status, AttractionStatus::kGoalReached) << to_string(o.status) << " at " << o.time_s << " s";
-  EXPECT_GT(o.min_clearance_m, harness::pioneer_3at_circumradius_m());
+  EXPECT_GT(o.min_clearance_m, formation::RobotModel{}.footprint.circumradius_m());
   EXPECT_LT(o.final_formation_error_m, 0.18);  // 10 % of the 1.8 m rest width
 }
 

@@ -20,7 +20,7 @@ void add_turn_reversals(const CheckInput& in, double bound_per_min, std::vector<
   // Reversals of turning direction: sign changes of the actual turn rate between
   // consecutive records where it is outside the angular dead band (rates inside it are
   // noise, not turning).
-  const double threshold = in.scenario.formation.motion_limits.deadband_angular_radps;
+  const double threshold = in.scenario.formation.robot.limits.deadband_angular_radps;
   const double minutes = in.result.sim_time_s / 60.0;
   double worst_rate = 0.0;
   std::size_t worst_robot = 0, total = 0;
@@ -80,7 +80,7 @@ void add_still_start(const CheckInput& in, std::size_t min_cycles, std::vector<O
 void add_velocity_tracking(const CheckInput& in, double bound_fraction, std::vector<Observation>* out) {
   // The command sent at one record against the velocity the robot has at the next: what
   // it reached under that command during one control period.
-  const formation::MotionLimits& limits = in.scenario.formation.motion_limits;
+  const formation::MotionLimits& limits = in.scenario.formation.robot.limits;
   const std::size_t cycles = in.result.cycles.size();
   double worst_v = 0.0, worst_w = 0.0;
   for (formation::RobotIndex k = 0; k < in.timeline.robots(); ++k) {

@@ -42,7 +42,7 @@ void add_single_file_checks(const CheckInput& in, std::vector<Observation>* out)
   for (std::size_t c = 0; c < records; ++c) {
     std::size_t inside = 0;
     for (formation::RobotIndex k = 0; k < t.robots(); ++k) {
-      if (t.wholly_in(zone, c, k, in.scenario.robot_length_m, in.scenario.robot_width_m)) ++inside;
+      if (t.wholly_in(zone, c, k, in.scenario.formation.robot.footprint.length_m, in.scenario.formation.robot.footprint.width_m)) ++inside;
       if (t.centre_in(zone, c, k)) {
         if (!entered[k]) entered[k] = c;
         left[k] = c;

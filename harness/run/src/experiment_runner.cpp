@@ -6,7 +6,7 @@
 #include <limits>
 #include <memory>
 
-#include "formation/control/formation_controller.h"
+#include "formation/control/robot_cycle.h"
 #include "formation/control/straight_line_attraction.h"
 #include "formation/planning/planner_reactor.h"
 #include "harness/run/motion_verifier.h"
@@ -50,21 +50,29 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   const formation::RobotIndex leader = spec.leader;
 
   const GridWorld world(scenario.world_map);
+  // The leader's G_L: the planner-reactor on its prior map, or the straight line.
+  std::unique_ptr<formation::LeaderAttraction> attraction;
+  if (scenario.leader_planner == LeaderPlanner::kPlannerReactor) {
+    attraction = std::make_unique<formation::PlannerReactor>(scenario.leader_map.to_occupancy_grid(), config.planner);
+  } else {
+    attraction = std::make_unique<formation::StraightLineAttraction>(config.attraction);
+  }
+  attraction->set_goal(scenario.goal_world_m);
   std::vector<formation::Pose2> starts;
-  std::vector<formation::FormationController> controllers;
+  std::vector<formation::RobotCycle> cycles;
+  cycles.reserve(n);
   for (formation::RobotIndex k = 0; k < n; ++k) {
     starts.push_back({scenario.T_world_leader_start.transform_point(config.shape_offsets_leader_m[k]),
                       scenario.T_world_leader_start.heading_rad});
-    controllers.emplace_back(config, k);
+    cycles.emplace_back(config, k, k == leader ? std::move(attraction) : nullptr);
   }
+  formation::RobotCycle& leader_cycle = cycles[leader];
   TeamModels models;
-  models.drive = scenario.drive;
+  models.robot = config.robot;
   models.laser = scenario.laser;
   models.localisation = scenario.localisation;
   models.odometry = scenario.odometry;
   models.radio = scenario.radio;
-  models.robot_length_m = scenario.robot_length_m;
-  models.robot_width_m = scenario.robot_width_m;
   SimulatedTeam team(starts, models, scenario.seed);
   FaultInjector faults(scenario.faults, n, component_generator(scenario.seed, component_id(Component::kFaults, 0)));
   const auto index_of = [&](const std::string& name) {
@@ -80,17 +88,6 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   for (formation::RobotIndex k = 0; k < n; ++k) footprints.push_back(team.footprint(k));
   std::unique_ptr<MotionVerifier> verifier;
   if (scenario.verify) verifier = std::make_unique<MotionVerifier>(scenario.world_map, footprints, spec.robot_names);
-
-  std::unique_ptr<formation::LeaderAttraction> attraction;
-  formation::PlannerReactor* planner = nullptr;
-  if (scenario.leader_planner == LeaderPlanner::kPlannerReactor) {
-    auto reactor = std::make_unique<formation::PlannerReactor>(scenario.leader_map.to_occupancy_grid(), config.planner);
-    planner = reactor.get();
-    attraction = std::move(reactor);
-  } else {
-    attraction = std::make_unique<formation::StraightLineAttraction>(config.attraction);
-  }
-  attraction->set_goal(scenario.goal_world_m);
 
   RunResult result;
   result.scenario = scenario.name;
@@ -109,7 +106,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
     result.robots.push_back(figures);
   }
 
-  std::vector<formation::ControlOutput> outputs(n);
+  formation::ControlInput input;
   std::vector<OrientedBox> before(n);
   std::vector<Eigen::Vector2d> people_now;
   const double person_radius = scenario.people.empty() ? 0.0 : scenario.people.front().radius_m;
@@ -150,25 +147,16 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       for (formation::RobotIndex k = 0; k < n; ++k) {
         formation::LaserScan scan = team.scan(k, now, world, people_now, person_radius);
         faults.add_spurious_readings(&scan);
-        // A lost scan leaves the robot with the last one it received. The leader's planner
-        // gets none once that is stale, as in the Player driver, and asks to stop; a
-        // follower judges its scan's age itself.
+        // A lost scan leaves the robot with the last one it received.
         if (!faults.drop_scan()) delivered_scans[k] = std::move(scan);
-        const formation::LaserScan* delivered = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
-        if (k == leader) delivered = formation::leader_scan_if_fresh(delivered, now, config.controller);
-        formation::ControlInput input;
         input.now_s = now;
         input.own = estimates[k];
         input.T_odom_robot = team.odometry(k);
-        input.scan = delivered;
+        input.scan = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
         input.team = team.received_by(k);
-        if (k == leader) {
-          input.attraction = attraction->compute(estimates[k], delivered, now);
-          result.leader_status = input.attraction.status;
-        }
-        controllers[k].step(input, &outputs[k]);
-        team.command(k, outputs[k].command);
+        team.command(k, cycles[k].step(&input).command);
       }
+      result.leader_status = leader_cycle.attraction_status();
       result.max_control_cycle_compute_s = std::max(
           result.max_control_cycle_compute_s, std::chrono::duration<double>(Clock::now() - cycle_start).count());
       ++result.control_cycles;
@@ -179,8 +167,9 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       for (formation::RobotIndex k = 0; k < n; ++k) {
         const DiffDriveRobot& robot = team.robot(k);
         const double clearance = verifier ? verifier->last_clearance_m(k) : kInfinity;
-        const formation::ControlDiagnostics& diag = outputs[k].diagnostics;
-        result.trajectory.push_back({now, k, robot.pose(), outputs[k].command, robot.velocity(), clearance,
+        const formation::ControlOutput& output = cycles[k].output();
+        const formation::ControlDiagnostics& diag = output.diagnostics;
+        result.trajectory.push_back({now, k, robot.pose(), output.command, robot.velocity(), clearance,
                                      diag.total_world_N.norm(), diag.motion.in_deadband});
         error_sq +=
             (robot.pose().translation_m - T_world_leader.transform_point(config.shape_offsets_leader_m[k])).squaredNorm();
@@ -188,11 +177,10 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       result.formation_error_final_m = std::sqrt(error_sq / static_cast<double>(n));
       formation_error_sum_sq += error_sq / static_cast<double>(n);
       result.cycles.push_back({now, result.formation_error_final_m});
-      if (planner) {
-        const formation::PlannerStatus& plan = planner->status();
-        const bool first_plan = result.plans.empty() && plan.plan_valid;
-        if (first_plan || (!result.plans.empty() && plan.replans != result.plans.back().replans)) {
-          result.plans.push_back({now, plan.replans, plan.global_path});
+      if (const std::optional<formation::PlanView> plan = leader_cycle.plan()) {
+        const bool first_plan = result.plans.empty() && plan->valid;
+        if (first_plan || (!result.plans.empty() && plan->replans != result.plans.back().replans)) {
+          result.plans.push_back({now, plan->replans, *plan->path_world_m});
         }
       }
 
@@ -239,10 +227,11 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       const DiffDriveRobot& robot = team.robot(k);
       const double clearance = verifier ? verifier->last_clearance_m(k) : kInfinity;
       result.trajectory.push_back({result.sim_time_s, k, robot.pose(), robot.last_command(), robot.velocity(), clearance,
-                                   outputs[k].diagnostics.total_world_N.norm(), outputs[k].diagnostics.motion.in_deadband});
+                                   cycles[k].output().diagnostics.total_world_N.norm(),
+                                   cycles[k].output().diagnostics.motion.in_deadband});
     }
   }
-  if (planner) result.replans = planner->status().replans;
+  if (const std::optional<formation::PlanView> plan = leader_cycle.plan()) result.replans = plan->replans;
   if (result.control_cycles > 0) {
     result.formation_error_rms_m = std::sqrt(formation_error_sum_sq / static_cast<double>(result.control_cycles));
   }

@@ -63,7 +63,7 @@ RecordingVerdict verify_recording(const Scenario& scenario, const std::string& t
 
   const CollisionWorld world(scenario.world_map, 1.0);
   const auto footprint = [&](const formation::Pose2& pose) {
-    return OrientedBox{pose, scenario.robot_length_m, scenario.robot_width_m};
+    return place(scenario.formation.robot.footprint, pose);
   };
   RecordingVerdict verdict;
   verdict.min_clearance_m = std::numeric_limits<double>::infinity();

@@ -97,7 +97,8 @@ void check_scenario_geometry(const Scenario& s) {
   const std::vector<Eigen::Vector2d>& shape = s.formation.shape_offsets_leader_m;
   std::vector<Eigen::Vector2d> centres;
   for (std::size_t k = 0; k < shape.size(); ++k) centres.push_back(s.T_world_leader_start.transform_point(shape[k]));
-  const double half_length = 0.5 * s.robot_length_m, half_width = 0.5 * s.robot_width_m;
+  const formation::Footprint& footprint = s.formation.robot.footprint;
+  const double half_length = 0.5 * footprint.length_m, half_width = 0.5 * footprint.width_m;
   for (std::size_t k = 0; k < centres.size(); ++k) {
     const std::string robot = "robot '" + s.formation.formation.robot_names[k] + "'";
     // Every cell under the footprint must be free.
@@ -115,7 +116,7 @@ void check_scenario_geometry(const Scenario& s) {
       }
     }
     for (std::size_t j = 0; j < k; ++j) {
-      if ((centres[j] - centres[k]).norm() < std::hypot(s.robot_length_m, s.robot_width_m)) {
+      if ((centres[j] - centres[k]).norm() < 2.0 * footprint.circumradius_m()) {
         throw ConfigError(s.source, "start",
                           robot + " would overlap robot '" + s.formation.formation.robot_names[j] +
                               "' (centres " + std::to_string((centres[j] - centres[k]).norm()) + " m apart)");
@@ -192,14 +193,11 @@ Scenario load_scenario(const std::string& path) {
   s.laser.T_robot_sensor.translation_m.x() = laser.real("forward_m", s.laser.T_robot_sensor.translation_m.x(), any_value());
   laser.finish();
 
-  MapReader robot(ctx, r.child("robot"), "robot");
-  s.robot_length_m = robot.real("length_m", s.robot_length_m, positive());
-  s.robot_width_m = robot.real("width_m", s.robot_width_m, positive());
-  s.drive.actuator_time_constant_s = robot.real("actuator_time_constant_s", s.drive.actuator_time_constant_s, positive());
-  robot.finish();
-  // The simulated robots have the limits and dead band the formation config gives the
-  // stack: the controller is tuned for the robots it drives.
-  s.drive.limits = s.formation.motion_limits;
+  // The simulated robots are the formation config's robot model, the one the controller
+  // drives and the verifier checks: a scenario does not describe them a second time.
+  if (r.has("robot")) {
+    ctx.fail(r.child("robot"), "robot", "moved: the robot model is the formation config's 'robot' section");
+  }
 
   MapReader localisation(ctx, r.child("localisation"), "localisation");
   s.localisation.position_sigma_m =

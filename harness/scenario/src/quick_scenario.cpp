@@ -67,7 +67,6 @@ Scenario quick_scenario(const std::string& map_yaml, const Eigen::Vector3d& star
   s.world_map = formation::load_map_server_yaml(map_yaml);
   s.leader_map = s.world_map;
   s.formation = quick_formation(shape, robots, spacing_m);
-  s.drive.limits = s.formation.motion_limits;
   s.T_world_leader_start = formation::Pose2{{start.x(), start.y()}, formation::deg_to_rad(start.z())};
   s.goal_world_m = goal;
   check_scenario_geometry(s);

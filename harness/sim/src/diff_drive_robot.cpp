@@ -19,7 +19,7 @@ double respond(double current, double commanded, double dead_band, double time_c
 
 }  // namespace
 
-DiffDriveRobot::DiffDriveRobot(const formation::Pose2& T_world_robot, const DriveModel& model)
+DiffDriveRobot::DiffDriveRobot(const formation::Pose2& T_world_robot, const formation::RobotModel& model)
     : model_(model), T_world_robot_(T_world_robot) {}
 
 void DiffDriveRobot::step(double dt_s) {

@@ -14,46 +14,39 @@ KinematicFormationRun::KinematicFormationRun(const formation::FormationConfig& c
                                              std::unique_ptr<formation::LeaderAttraction> attraction)
     : config_(config),
       world_(std::move(world)),
-      laser_(laser),
-      attraction_(attraction ? std::move(attraction)
-                             : std::make_unique<formation::StraightLineAttraction>(config.attraction)) {
+      laser_(laser) {
   if (config_.shape_offsets_leader_m.empty()) {
     throw std::invalid_argument("KinematicFormationRun needs a formation config with a shape");
   }
+  if (!attraction) attraction = std::make_unique<formation::StraightLineAttraction>(config.attraction);
+  attraction->set_goal(goal_world_m);
   const std::size_t count = config_.formation.robot_count();
+  cycles_.reserve(count);
   for (formation::RobotIndex k = 0; k < count; ++k) {
-    controllers_.emplace_back(config_, k);
+    cycles_.emplace_back(config_, k, k == config_.formation.leader ? std::move(attraction) : nullptr);
     formation::RobotState state;
     state.T_world_robot.translation_m = T_world_leader.transform_point(config_.shape_offsets_leader_m[k]);
     state.T_world_robot.heading_rad = T_world_leader.heading_rad;
     states_.push_back(state);
   }
-  outputs_.resize(count);
-  attraction_->set_goal(goal_world_m);
 }
 
 void KinematicFormationRun::step() {
   const std::size_t count = states_.size();
   // Every robot decides on the states of the same instant, then all move.
   for (formation::RobotState& state : states_) state.stamp_s = now_s_;
-  formation::ControlInput input;
-  input.now_s = now_s_;
-  input.team.assign(states_.begin(), states_.end());
   std::vector<formation::LaserScan> scans(count);
+  input_.now_s = now_s_;
+  input_.team.assign(states_.begin(), states_.end());
   for (formation::RobotIndex k = 0; k < count; ++k) {
     scans[k] = world_.scan(states_[k].T_world_robot, laser_, now_s_);
-    input.own = states_[k];
-    input.scan = &scans[k];
-    input.attraction = formation::Attraction{};
-    if (k == config_.formation.leader) {
-      input.attraction = attraction_->compute(states_[k], &scans[k], now_s_);
-      leader_status_ = input.attraction.status;
-    }
-    controllers_[k].step(input, &outputs_[k]);
+    input_.own = states_[k];
+    input_.scan = &scans[k];
+    cycles_[k].step(&input_);
   }
   const double dt_s = config_.controller.control_period_s;
   for (formation::RobotIndex k = 0; k < count; ++k) {
-    const formation::VelocityCommand& command = outputs_[k].command;
+    const formation::VelocityCommand& command = cycles_[k].output().command;
     states_[k].T_world_robot = integrate_unicycle(states_[k].T_world_robot, command, dt_s);
     states_[k].linear_velocity_mps = command.linear_mps;
     states_[k].angular_velocity_radps = command.angular_radps;

@@ -9,7 +9,7 @@ SimulatedTeam::SimulatedTeam(const std::vector<formation::Pose2>& T_world_robot_
     : models_(models),
       radio_(T_world_robot_start.size(), models.radio, component_generator(seed, component_id(Component::kRadio, 0))) {
   for (std::size_t k = 0; k < T_world_robot_start.size(); ++k) {
-    robots_.emplace_back(T_world_robot_start[k], models_.drive);
+    robots_.emplace_back(T_world_robot_start[k], models_.robot);
     lasers_.emplace_back(models_.laser, component_generator(seed, component_id(Component::kLaser, k)));
     localisation_generators_.push_back(component_generator(seed, component_id(Component::kLocalisation, k)));
     if (models_.odometry.enabled) {

@@ -51,8 +51,8 @@ TEST(LoadFormationConfig, MinimalConfigTakesEveryDefault) {
   const FormationConfig defaults;
   EXPECT_EQ(config.gains.spring_stiffness_N_per_m, defaults.gains.spring_stiffness_N_per_m);
   EXPECT_EQ(config.scan.security_distance_m, defaults.scan.security_distance_m);
-  EXPECT_EQ(config.motion_limits.max_forward_mps, defaults.motion_limits.max_forward_mps);
-  EXPECT_EQ(config.controller.stale_teammate_policy, StaleTeammatePolicy::kBrake);
+  EXPECT_EQ(config.robot.limits.max_forward_mps, defaults.robot.limits.max_forward_mps);
+  EXPECT_EQ(config.controller.inputs.stale_teammate_policy, StaleTeammatePolicy::kBrake);
 }
 
 TEST(LoadFormationConfig, BundledTriangleLoads) {
@@ -66,19 +66,19 @@ TEST(LoadFormationConfig, ValuesAreReadInTheirUnitsAndAnglesConvertedFromDegrees
   const FormationConfig config = parse_formation_config(with(R"(
 gains: {spring_stiffness_N_per_m: 12.5}
 environment: {corridor_angle_threshold_deg: 30}
-motion_limits: {max_angular_deg_per_s: 90}
-controller: {stale_teammate_policy: drop_links, control_period_s: 0.3, teammate_position_sigmas: 2,
-             return_memory_s: 1.5, actuator_time_constant_s: 0.3}
+robot: {limits: {max_angular_deg_per_s: 90}, actuator_time_constant_s: 0.3}
+controller: {inputs: {stale_teammate_policy: drop_links}, control_period_s: 0.3,
+             governor: {braking_limit: {teammate_position_sigmas: 2, return_memory_s: 1.5}}}
 scan: {outlier_filter: {kind: statistical, mean_k: 5}}
 )"), "team.yaml");
   EXPECT_EQ(config.gains.spring_stiffness_N_per_m, 12.5);
   EXPECT_NEAR(config.environment.corridor_angle_threshold_rad, M_PI / 6.0, 1e-12);
-  EXPECT_NEAR(config.motion_limits.max_angular_radps, M_PI / 2.0, 1e-12);
-  EXPECT_EQ(config.controller.stale_teammate_policy, StaleTeammatePolicy::kDropLinks);
+  EXPECT_NEAR(config.robot.limits.max_angular_radps, M_PI / 2.0, 1e-12);
+  EXPECT_EQ(config.controller.inputs.stale_teammate_policy, StaleTeammatePolicy::kDropLinks);
   EXPECT_EQ(config.controller.control_period_s, 0.3);
-  EXPECT_EQ(config.controller.teammate_position_sigmas, 2.0);
-  EXPECT_EQ(config.controller.return_memory_s, 1.5);
-  EXPECT_EQ(config.controller.actuator_time_constant_s, 0.3);
+  EXPECT_EQ(config.controller.governor.braking_limit.teammate_position_sigmas, 2.0);
+  EXPECT_EQ(config.controller.governor.braking_limit.return_memory_s, 1.5);
+  EXPECT_EQ(config.robot.actuator_time_constant_s, 0.3);
   EXPECT_EQ(config.scan.outlier_filter.kind, OutlierFilterKind::kStatistical);
   EXPECT_EQ(config.scan.outlier_filter.mean_k, 5);
 }
@@ -144,15 +144,15 @@ TEST(LoadFormationConfigRejects, OutOfRangeValues) {
   expect_rejected(with("controller: {control_period_s: -0.1}\n"), {"controller.control_period_s"});
   expect_rejected(with("environment: {corridor_angle_threshold_deg: 120}\n"),
                   {"environment.corridor_angle_threshold_deg", "[0, 90]", "120"});
-  expect_rejected(with("motion_limits: {deadband_linear_mps: 0.8}\n"),
-                  {"motion_limits.deadband_linear_mps", "never move"});
+  expect_rejected(with("robot: {limits: {deadband_linear_mps: 0.8}}\n"),
+                  {"robot.limits.deadband_linear_mps", "never move"});
   expect_rejected(with("gains: {spring_stiffness_N_per_m: .nan}\n"), {"finite number"});
-  expect_rejected(with("controller: {teammate_position_sigmas: -1}\n"),
-                  {"controller.teammate_position_sigmas", "must be >= 0", "-1"});
-  expect_rejected(with("controller: {return_memory_s: -2}\n"),
-                  {"controller.return_memory_s", "must be >= 0", "-2"});
-  expect_rejected(with("controller: {actuator_time_constant_s: -0.15}\n"),
-                  {"controller.actuator_time_constant_s", "must be >= 0", "-0.15"});
+  expect_rejected(with("controller: {governor: {braking_limit: {teammate_position_sigmas: -1}}}\n"),
+                  {"controller.governor.braking_limit.teammate_position_sigmas", "must be >= 0", "-1"});
+  expect_rejected(with("controller: {governor: {braking_limit: {return_memory_s: -2}}}\n"),
+                  {"controller.governor.braking_limit.return_memory_s", "must be >= 0", "-2"});
+  expect_rejected(with("robot: {actuator_time_constant_s: -0.15}\n"),
+                  {"robot.actuator_time_constant_s", "must be >= 0", "-0.15"});
 }
 
 TEST(LoadFormationConfig, PlannerOptionsAreRead) {
@@ -178,8 +178,8 @@ TEST(LoadFormationConfigRejects, UnknownKeys) {
 }
 
 TEST(LoadFormationConfigRejects, UnknownChoice) {
-  expect_rejected(with("controller: {stale_teammate_policy: panic}\n"),
-                  {"controller.stale_teammate_policy", "brake, drop_links", "'panic'"});
+  expect_rejected(with("controller: {inputs: {stale_teammate_policy: panic}}\n"),
+                  {"controller.inputs.stale_teammate_policy", "brake, drop_links", "'panic'"});
 }
 
 TEST(LoadFormationConfigRejects, UnknownRobotInALink) {
@@ -244,38 +244,47 @@ TEST(LoadFormationConfigRejects, BadShapes) {
 
 TEST(LoadFormationConfig, ReadsTheStallReliefOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
-  EXPECT_TRUE(defaults.controller.stall_relief);
-  EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_time_s, 12.0);
-  EXPECT_DOUBLE_EQ(defaults.controller.stall.stall_distance_m, 0.25);
-  EXPECT_DOUBLE_EQ(defaults.controller.stall.release_distance_m, 1.0);
+  EXPECT_TRUE(defaults.controller.governor.stall_relief.enabled);
+  EXPECT_DOUBLE_EQ(defaults.controller.governor.stall_relief.stall_time_s, 12.0);
+  EXPECT_DOUBLE_EQ(defaults.controller.governor.stall_relief.stall_distance_m, 0.25);
+  EXPECT_DOUBLE_EQ(defaults.controller.governor.stall_relief.release_distance_m, 1.0);
   const FormationConfig config = parse_formation_config(
-      with("controller: {stall_relief: false, stall_time_s: 30, stall_distance_m: 0.1, stall_release_distance_m: 2}\n"),
+      with("controller: {governor: {stall_relief: {enabled: false, stall_time_s: 30, stall_distance_m: 0.1, "
+           "release_distance_m: 2}}}\n"),
       "team.yaml");
-  EXPECT_FALSE(config.controller.stall_relief);
-  EXPECT_DOUBLE_EQ(config.controller.stall.stall_time_s, 30.0);
-  EXPECT_DOUBLE_EQ(config.controller.stall.stall_distance_m, 0.1);
-  EXPECT_DOUBLE_EQ(config.controller.stall.release_distance_m, 2.0);
-  expect_rejected(with("controller: {stall_time_s: 0}\n"), {"controller.stall_time_s", "must be > 0", "0"});
-  expect_rejected(with("controller: {stall_distance_m: -0.2}\n"), {"controller.stall_distance_m", "-0.2"});
-  expect_rejected(with("controller: {stall_release_distance_m: .inf}\n"), {"controller.stall_release_distance_m"});
-  expect_rejected(with("controller: {stall_relief: later}\n"), {"controller.stall_relief", "later"});
+  EXPECT_FALSE(config.controller.governor.stall_relief.enabled);
+  EXPECT_DOUBLE_EQ(config.controller.governor.stall_relief.stall_time_s, 30.0);
+  EXPECT_DOUBLE_EQ(config.controller.governor.stall_relief.stall_distance_m, 0.1);
+  EXPECT_DOUBLE_EQ(config.controller.governor.stall_relief.release_distance_m, 2.0);
+  const std::string stall = "controller.governor.stall_relief.";
+  const auto with_stall = [](const std::string& entry) {
+    return with("controller: {governor: {stall_relief: {" + entry + "}}}\n");
+  };
+  expect_rejected(with_stall("stall_time_s: 0"), {stall + "stall_time_s", "must be > 0", "0"});
+  expect_rejected(with_stall("stall_distance_m: -0.2"), {stall + "stall_distance_m", "-0.2"});
+  expect_rejected(with_stall("release_distance_m: .inf"), {stall + "release_distance_m"});
+  expect_rejected(with_stall("enabled: later"), {stall + "enabled", "later"});
 }
 
 TEST(LoadFormationConfig, ReadsTheStallBackOffOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
-  EXPECT_TRUE(defaults.controller.stall.back_off);
-  EXPECT_DOUBLE_EQ(defaults.controller.stall.back_off_distance_m, 0.5);
-  EXPECT_DOUBLE_EQ(defaults.controller.stall.back_off_speed_mps, 0.1);
+  EXPECT_TRUE(defaults.controller.governor.stall_relief.back_off);
+  EXPECT_DOUBLE_EQ(defaults.controller.governor.stall_relief.back_off_distance_m, 0.5);
+  EXPECT_DOUBLE_EQ(defaults.controller.governor.stall_relief.back_off_speed_mps, 0.1);
   const FormationConfig config = parse_formation_config(
-      with("controller: {stall_back_off: false, stall_back_off_distance_m: 0.3, stall_back_off_speed_mps: 0.05}\n"),
+      with("controller: {governor: {stall_relief: {back_off: false, back_off_distance_m: 0.3, "
+           "back_off_speed_mps: 0.05}}}\n"),
       "team.yaml");
-  EXPECT_FALSE(config.controller.stall.back_off);
-  EXPECT_DOUBLE_EQ(config.controller.stall.back_off_distance_m, 0.3);
-  EXPECT_DOUBLE_EQ(config.controller.stall.back_off_speed_mps, 0.05);
-  expect_rejected(with("controller: {stall_back_off_distance_m: 0}\n"),
-                  {"controller.stall_back_off_distance_m", "must be > 0", "0"});
-  expect_rejected(with("controller: {stall_back_off_speed_mps: -0.1}\n"), {"controller.stall_back_off_speed_mps", "-0.1"});
-  expect_rejected(with("controller: {stall_back_off: maybe}\n"), {"controller.stall_back_off", "maybe"});
+  EXPECT_FALSE(config.controller.governor.stall_relief.back_off);
+  EXPECT_DOUBLE_EQ(config.controller.governor.stall_relief.back_off_distance_m, 0.3);
+  EXPECT_DOUBLE_EQ(config.controller.governor.stall_relief.back_off_speed_mps, 0.05);
+  const std::string stall = "controller.governor.stall_relief.";
+  const auto with_stall = [](const std::string& entry) {
+    return with("controller: {governor: {stall_relief: {" + entry + "}}}\n");
+  };
+  expect_rejected(with_stall("back_off_distance_m: 0"), {stall + "back_off_distance_m", "must be > 0", "0"});
+  expect_rejected(with_stall("back_off_speed_mps: -0.1"), {stall + "back_off_speed_mps", "-0.1"});
+  expect_rejected(with_stall("back_off: maybe"), {stall + "back_off", "maybe"});
 }
 
 }  // namespace
@@ -320,6 +329,17 @@ TEST(LoadFormationConfig, BackingUpIsOffUnlessAsked) {
   EXPECT_FALSE(parse_formation_config(kMinimal, "team.yaml").controller.drive_backward);
   EXPECT_TRUE(parse_formation_config(with("controller: {drive_backward: true}\n"), "team.yaml").controller.drive_backward);
   expect_rejected(with("controller: {drive_backward: sometimes}\n"), {"controller.drive_backward", "sometimes"});
+}
+
+// A config written for the flat controller block of earlier versions is refused with the
+// key's new place named.
+TEST(LoadFormationConfigRejects, KeysOfTheEarlierFormatNameTheirNewPlace) {
+  expect_rejected(with("motion_limits: {max_forward_mps: 0.5}\n"), {"motion_limits", "moved", "robot.limits"});
+  expect_rejected(with("motion_model: {mass_kg: 20}\n"), {"motion_model", "robot.dynamics"});
+  expect_rejected(with("controller: {give_way_side_m: 1.0}\n"),
+                  {"controller.give_way_side_m", "controller.governor.give_way.side_m"});
+  expect_rejected(with("controller: {footprint_length_m: 0.6}\n"), {"controller.footprint_length_m", "robot.footprint.length_m"});
+  expect_rejected(with("controller: {scan_timeout_s: 0.2}\n"), {"controller.inputs.scan_timeout_s"});
 }
 
 }  // namespace

@@ -135,7 +135,7 @@ TEST(FormationController, FollowerTotalIsStructurePlusDampingPlusEnvironment) {
 }
 
 TEST(BrakingLimit, FreeDistanceAheadCountsOnlyTheStripTheFootprintSweeps) {
-  ControllerOptions options;  // footprint 0.51 m x 0.50 m
+  const Footprint options = RobotModel{}.footprint;  // 0.51 m x 0.50 m
   ScanPoints points;
   points.points_robot_m = {{1.0, 0.3}, {2.0, 0.0}, {-1.0, 0.0}, {0.9, -0.24}};
   // (1.0, 0.3) is beside the strip, (-1, 0) behind; (0.9, -0.24) is the nearest in it.
@@ -150,7 +150,7 @@ TEST(BrakingLimit, FreeDistanceAheadCountsOnlyTheStripTheFootprintSweeps) {
 // its footprint. Straight on, or turning away, the robot never reaches it; turning towards
 // it, the braking limit sees it. On an arc the strip straight ahead still counts.
 TEST(BrakingLimit, FreeDistanceAheadFollowsTheArcTheRobotTurnsOn) {
-  ControllerOptions options;
+  const Footprint options = RobotModel{}.footprint;
   ScanPoints points;
   for (int i = 1; i <= 200; ++i) points.points_robot_m.emplace_back(0.01 * i, -0.35);
   EXPECT_TRUE(std::isinf(free_distance_ahead_m(points, {0.0}, options)));
@@ -165,7 +165,7 @@ TEST(BrakingLimit, FreeDistanceAheadFollowsTheArcTheRobotTurnsOn) {
 // The fastest forward speed v that, driven for one control period T and then braked at a,
 // stops within `room_m`: v T + v^2 / (2 a) = room.
 double stopping_speed_mps(const FormationConfig& config, double room_m) {
-  const double a = config.motion_limits.max_linear_accel_mps2, T = config.controller.control_period_s;
+  const double a = config.robot.limits.max_linear_accel_mps2, T = config.controller.control_period_s;
   return std::sqrt(a * a * T * T + 2.0 * a * room_m) - a * T;
 }
 
@@ -183,7 +183,7 @@ TEST(BrakingLimit, PulledFollowerDoesNotOutrunItsStoppingDistance) {
   const LaserScan scan = world.scan(team[1]->T_world_robot, harness::LaserSpec{}, 1.0);
   const double bound = stopping_speed_mps(config, 0.5 - 0.15);
   for (const bool limit : {true, false}) {
-    config.controller.braking_limit = limit;
+    config.controller.governor.braking_limit.enabled = limit;
     FormationController controller(config, 1);
     // Two seconds of cycles: the generator accelerates from rest under the pull.
     const std::vector<ControlOutput> outputs = run_cycles(&controller, 1, team, scan, 1.0, 20);
@@ -221,7 +221,7 @@ TEST(FormationController, AFollowerPulledBackwardDoesNotReverseUnlessAllowed) {
     }
     if (backward) {
       EXPECT_LT(slowest, -0.1);
-      EXPECT_GE(slowest, -config.motion_limits.max_reverse_mps);
+      EXPECT_GE(slowest, -config.robot.limits.max_reverse_mps);
     } else {
       EXPECT_EQ(slowest, 0.0);
     }
@@ -248,7 +248,7 @@ TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
   };
   const auto beside = fastest_of_right({0.3, 1.0});
   EXPECT_TRUE(beside.second);
-  EXPECT_LE(beside.first, config.controller.give_way_speed_mps + 1e-12);
+  EXPECT_LE(beside.first, config.controller.governor.give_way.speed_mps + 1e-12);
   const auto rest_width = fastest_of_right({0.0, 1.8});
   EXPECT_FALSE(rest_width.second);
   EXPECT_GT(rest_width.first, 0.2);
@@ -270,7 +270,7 @@ TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
   const LaserScan scan = world.scan(team[2]->T_world_robot, forward_laser(), 0.0);
   for (const bool relief_on : {true, false}) {
     FormationConfig options = config;
-    options.controller.stall_relief = relief_on;
+    options.controller.governor.stall_relief.enabled = relief_on;
     FormationController controller(options, 2);
     const std::vector<ControlOutput> outputs = run_cycles(&controller, 2, team, scan, 0.0, 220);
     for (int k = 0; k < 220; ++k) {
@@ -279,7 +279,7 @@ TEST(StallRelief, AStalledFollowerIsPushedOnlyAcrossByAWallItIsPast) {
       ASSERT_FALSE(d.giving_way);
       ASSERT_EQ(d.environment.influential.size(), 1u) << k;
       // Relieved from the first cycle more than stall_time_s (12 s) after the first.
-      const bool relieved = relief_on && 0.1 * k > config.controller.stall.stall_time_s + 1e-9;
+      const bool relieved = relief_on && 0.1 * k > config.controller.governor.stall_relief.stall_time_s + 1e-9;
       ASSERT_EQ(d.stall_relief, relieved) << k;
       if (relieved) {
         EXPECT_NEAR(d.environment_world_N.x(), 0.0, 1e-9) << k;
@@ -315,7 +315,7 @@ std::vector<ControlOutput> drive_in_and_wait(const FormationConfig& config, bool
 
 TEST(StallRelief, AFollowerStalledWhileGivingWayBacksOffOverItsOwnTrack) {
   const FormationConfig config = triangle_config();
-  ASSERT_TRUE(config.controller.stall.back_off);  // on by default
+  ASSERT_TRUE(config.controller.governor.stall_relief.back_off);  // on by default
   const std::vector<ControlOutput> outputs = drive_in_and_wait(config, false);
   std::optional<double> first_s;
   for (int k = 0; k < 300; ++k) {
@@ -329,22 +329,22 @@ TEST(StallRelief, AFollowerStalledWhileGivingWayBacksOffOverItsOwnTrack) {
       continue;
     }
     if (!first_s) first_s = 0.1 * k;
-    EXPECT_NEAR(d.back_off_room_m, config.controller.stall.back_off_distance_m, 1e-9) << k;
+    EXPECT_NEAR(d.back_off_room_m, config.controller.governor.stall_relief.back_off_distance_m, 1e-9) << k;
     EXPECT_LE(outputs[k].command.linear_mps, 0.0) << k;
-    EXPECT_GE(outputs[k].command.linear_mps, -config.controller.stall.back_off_speed_mps - 1e-12) << k;
+    EXPECT_GE(outputs[k].command.linear_mps, -config.controller.governor.stall_relief.back_off_speed_mps - 1e-12) << k;
     // It stops the turn its forces had it on before it backs, then backs straight.
     EXPECT_TRUE(d.motion.state.angular_radps == 0.0 || d.motion.state.linear_mps == 0.0) << k;
   }
   // Its clock last restarted in the last 0.25 m of its way in (from t = 3.75 s to 5 s), and
   // it backs off on the first cycle more than stall_time_s (12 s) after that.
   ASSERT_TRUE(first_s.has_value());
-  EXPECT_GT(*first_s, 3.75 + config.controller.stall.stall_time_s);
-  EXPECT_LE(*first_s, 5.0 + config.controller.stall.stall_time_s + 0.1 + 1e-9);
-  EXPECT_DOUBLE_EQ(outputs.back().command.linear_mps, -config.controller.stall.back_off_speed_mps);
+  EXPECT_GT(*first_s, 3.75 + config.controller.governor.stall_relief.stall_time_s);
+  EXPECT_LE(*first_s, 5.0 + config.controller.governor.stall_relief.stall_time_s + 0.1 + 1e-9);
+  EXPECT_DOUBLE_EQ(outputs.back().command.linear_mps, -config.controller.governor.stall_relief.back_off_speed_mps);
 
   for (const bool turned : {true, false}) {
     FormationConfig options = config;
-    options.controller.stall.back_off = turned;  // turned with back-off on, or straight with it off
+    options.controller.governor.stall_relief.back_off = turned;  // turned with back-off on, or straight with it off
     for (const ControlOutput& out : drive_in_and_wait(options, turned)) {
       EXPECT_FALSE(out.diagnostics.stall_back_off);
       EXPECT_GE(out.command.linear_mps, 0.0);
@@ -367,9 +367,9 @@ TEST(GiveWay, BesideIsMeasuredAlongTheLeadersHeading) {
   EXPECT_TRUE(out.diagnostics.giving_way);
   // With the leader stale, its own heading is all it has: 'left' is then ahead.
   auto stale = team;
-  stale[0]->stamp_s = 1.0 - 2.0 * config.controller.teammate_timeout_s;
+  stale[0]->stamp_s = 1.0 - 2.0 * config.controller.inputs.teammate_timeout_s;
   FormationConfig dropping = config;
-  dropping.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  dropping.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
   FormationController dropping_controller(dropping, 2);
   dropping_controller.step(input_for(2, stale, &scan, 1.0), &out);
   ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
@@ -428,7 +428,7 @@ TEST(BrakingLimit, AnApproachingTeammatesZoneReachesOverTheWayItGoesBeforeItCanS
 TEST(BrakingLimit, ATeammatesZoneWidensWithTheTwoEstimatesUncertainty) {
   FormationConfig config = triangle_without_rear_link();
   for (const auto& [sigmas, margin_m] : {std::pair{3.0, 0.30}, std::pair{2.0, 0.20}, std::pair{1.0, 0.15}}) {
-    config.controller.teammate_position_sigmas = sigmas;
+    config.controller.governor.braking_limit.teammate_position_sigmas = sigmas;
     auto team = team_at_rest(config, Pose2{}, 1.0);
     team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
     team[2]->position_sigma_m = 0.06;
@@ -455,7 +455,7 @@ TEST(BrakingLimit, ARobotHoldsItsArcRatherThanTurnOntoOneItCannotStopOn) {
     team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);
     const std::vector<ControlOutput> speeding = run_cycles(&controller, 2, team, scan, 1.0, 20);
     const double speed_mps = speeding.back().command.linear_mps;
-    ASSERT_NEAR(speed_mps, config.motion_limits.max_forward_mps, 1e-9);
+    ASSERT_NEAR(speed_mps, config.robot.limits.max_forward_mps, 1e-9);
     ASSERT_GE(speeding.back().command.angular_radps, 0.0);  // straight, or slightly left
     ASSERT_LT(speeding.back().command.angular_radps, 0.1);
     team[0]->T_world_robot.translation_m += Eigen::Vector2d(0.0, -1.5);
@@ -492,8 +492,8 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
   const double free_rad = out.diagnostics.free_turn_left_rad;
   EXPECT_LT(free_rad, M_PI / 2.0);
   EXPECT_LT(out.diagnostics.free_turn_right_rad, M_PI / 2.0);
-  const double alpha = config.motion_limits.max_angular_accel_radps2;
-  const double aT = alpha * (config.controller.control_period_s + config.controller.actuator_time_constant_s);
+  const double alpha = config.robot.limits.max_angular_accel_radps2;
+  const double aT = alpha * (config.controller.control_period_s + config.robot.actuator_time_constant_s);
   const double cap_radps = std::sqrt(aT * aT + 2.0 * alpha * (free_rad - deg_to_rad(3.0))) - aT;
   // Held in place (the robots do not move here), the pull stays and the turn rate rises
   // to the cap, never above it.
@@ -512,15 +512,14 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfATeammateBeside) {
 TEST(BrakingLimit, TurningInPlaceAllowsForTheActuatorsLag) {
   const auto turned_into_free_angle = [](double assumed_time_constant_s) {
     FormationConfig config = triangle_without_rear_link();
-    config.controller.actuator_time_constant_s = assumed_time_constant_s;
+    config.robot.actuator_time_constant_s = assumed_time_constant_s;
     auto team = team_at_rest(config, Pose2{}, 1.0);
     team[2]->T_world_robot = Pose2{{-1.2, -0.9}, 0.0};
     team[1]->T_world_robot = Pose2{{-1.2, -0.15}, 0.0};
     team[0]->T_world_robot = Pose2{{-1.2, 3.0}, M_PI / 2.0};
-    harness::DriveModel drive;
-    drive.actuator_time_constant_s = 0.15;
-    drive.limits = config.motion_limits;
-    harness::DiffDriveRobot robot(team[2]->T_world_robot, drive);
+    formation::RobotModel simulated = config.robot;
+    simulated.actuator_time_constant_s = 0.15;
+    harness::DiffDriveRobot robot(team[2]->T_world_robot, simulated);
     FormationController controller(config, 2);
     const LaserScan scan = empty_scan(1.0);
     double first_free_rad = -1.0;
@@ -555,7 +554,7 @@ TEST(BrakingLimit, TurningInPlaceStopsShortOfAWallSeenBeforeTheRobotTurnedAway) 
   const harness::LaserSpec laser = forward_laser();
   const auto free_turn_left_after_turning_away = [&](double memory_s) {
     FormationConfig config = triangle_config();
-    config.controller.return_memory_s = memory_s;
+    config.controller.governor.braking_limit.return_memory_s = memory_s;
     auto team = team_at_rest(config, Pose2{}, 1.0);
     const harness::SegmentWorld world = wall_beside_left_front(team[2]->T_world_robot.translation_m);
     FormationController controller(config, 2);
@@ -757,7 +756,7 @@ TEST(FormationController, TotalForceIsSaturated) {
 void expect_brakes_and_recovers(StaleTeammatePolicy policy, SafeStopReason reason,
                                 const std::function<void(ControlInput*)>& spoil) {
   FormationConfig config = triangle_config();
-  config.controller.stale_teammate_policy = policy;
+  config.controller.inputs.stale_teammate_policy = policy;
   FormationController controller(config, 1);
   ControlOutput out;
   double now = 0.0;
@@ -834,7 +833,7 @@ TEST(FormationControllerSafety, StaleScanBrakes) {
 // Fresh within scan_timeout_s (0.5 s) of now either way, the bound included; not a stamp
 // older or from farther in the future, nor one that is not finite.
 TEST(FormationControllerSafety, AScanIsFreshWithinTheTimeoutEitherWay) {
-  ControllerOptions options;
+  InputCheckOptions options;
   options.scan_timeout_s = 0.5;
   const auto fresh_at = [&](double stamp_s) { return scan_is_fresh(empty_scan(stamp_s), 10.0, options); };
   EXPECT_TRUE(fresh_at(10.0));
@@ -854,7 +853,7 @@ TEST(FormationControllerSafety, InvalidOwnStateBrakes) {
 
 TEST(FormationControllerSafety, DropLinksKeepsGoingOnTheFreshLinks) {
   FormationConfig config = triangle_config();
-  config.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  config.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
   auto team = team_at_rest(config, Pose2{}, 3.0);
   team[0]->T_world_robot.translation_m.x() += 1.0;
   team[2]->stamp_s = 0.0;  // the other follower is stale
@@ -870,7 +869,7 @@ TEST(FormationControllerSafety, DropLinksKeepsGoingOnTheFreshLinks) {
 
 TEST(FormationControllerSafety, StaleLeaderUnderDropLinksDropsTorsionalLinks) {
   FormationConfig config = triangle_config();
-  config.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  config.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
   auto team = team_at_rest(config, Pose2{}, 3.0);
   team[0]->stamp_s = 0.0;
   const LaserScan scan = empty_scan(3.0);

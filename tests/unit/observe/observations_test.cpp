@@ -167,8 +167,7 @@ TEST_F(Observations, VelocityTrackingComparesEachCommandWithTheNextVelocity) {
 
 TEST_F(Observations, SingleFileZoneOrderSlowDownAndLag) {
   scenario_.observations->single_file_zone = box("zone", 10.0, -0.5, 12.0, 0.5);
-  scenario_.robot_length_m = 0.5;
-  scenario_.robot_width_m = 0.4;
+  scenario_.formation.robot.footprint = {0.5, 0.4};
   // The leader passes first; then `right` (robot 2) enters at cycle 10 and stays to 14;
   // `left` (robot 1) runs at 0.4 m/s until cycle 11, then at 0.2; the leader slows two
   // cycles later. Outside the zone the robots stand far apart.
@@ -195,8 +194,7 @@ TEST_F(Observations, SingleFileZoneOrderSlowDownAndLag) {
 
 TEST_F(Observations, TwoFootprintsInsideTogetherBreakSingleFile) {
   scenario_.observations->single_file_zone = box("zone", 10.0, -0.5, 12.0, 0.5);
-  scenario_.robot_length_m = 0.5;
-  scenario_.robot_width_m = 0.4;
+  scenario_.formation.robot.footprint = {0.5, 0.4};
   cycle(0.0, {{10.4, 0}, {11.6, 0}, {0, 5}}, 0.0);
   EXPECT_DOUBLE_EQ(figure(find(observe(), "one_at_a_time:zone"), "most_footprints_inside_together"), 2.0);
   EXPECT_FALSE(find(observe(), "one_at_a_time:zone").holds);

@@ -60,7 +60,7 @@ TEST(NearnessDiagram, LowSafetyOneSideTurnsAwayInProportion) {
   const NdMotion m = nd.step(scan_points(harness::SegmentWorld({{{-3.0, 0.45}, {5.0, 0.45}}})), {3.0, 0.0});
   EXPECT_EQ(m.situation, NdSituation::kLowSafetyOneSide);
   // Goal direction 0, away from the wall -90 degrees, blended half and half.
-  const double ratio = (0.45 - options.half_width_m) / options.security_distance_m;
+  const double ratio = (0.45 - (0.5 * options.footprint.width_m)) / options.security_distance_m;
   EXPECT_NEAR(m.direction_rad, (1.0 - ratio) * (-M_PI / 2.0), kToleranceRad);
   EXPECT_NEAR(m.speed_fraction, ratio * (1.0 - std::abs(m.direction_rad) / (M_PI / 2.0)), 0.02);
 }
@@ -71,8 +71,8 @@ TEST(NearnessDiagram, LowSafetyTwoSidesSteersAwayFromTheNearerWall) {
   const harness::SegmentWorld corridor({{{-3.0, 0.45}, {5.0, 0.45}}, {{-3.0, -0.5}, {5.0, -0.5}}});
   const NdMotion m = nd.step(scan_points(corridor), {3.0, 0.0});
   EXPECT_EQ(m.situation, NdSituation::kLowSafetyTwoSides);
-  const double left = (0.45 - options.half_width_m) / options.security_distance_m;
-  const double right = (0.5 - options.half_width_m) / options.security_distance_m;
+  const double left = (0.45 - (0.5 * options.footprint.width_m)) / options.security_distance_m;
+  const double right = (0.5 - (0.5 * options.footprint.width_m)) / options.security_distance_m;
   EXPECT_NEAR(m.direction_rad, (left - right) / (left + right) * (M_PI / 2.0), kToleranceRad);
   EXPECT_LT(m.direction_rad, 0.0);  // away from the nearer, left wall
 }
@@ -98,8 +98,8 @@ TEST(NearnessDiagram, NeverDrivesIntoAnObstacleInsideTheSecurityDistance) {
     for (int b = 0; b < 8; ++b) {
       const double cx = x(rng), cy = y(rng), s = size(rng);
       // Boxes that overlap the footprint (with 5 cm to spare) would be a collision already.
-      if (cx < options.front_m + 0.05 && cx + s > -options.back_m - 0.05 && cy < options.half_width_m + 0.05 &&
-          cy + s > -options.half_width_m - 0.05) {
+      if (cx < (0.5 * options.footprint.length_m) + 0.05 && cx + s > -(0.5 * options.footprint.length_m) - 0.05 && cy < (0.5 * options.footprint.width_m) + 0.05 &&
+          cy + s > -(0.5 * options.footprint.width_m) - 0.05) {
         continue;
       }
       for (const harness::Wall& w : harness::block_walls(cx, cy, cx + s, cy + s)) walls.push_back(w);
@@ -115,7 +115,7 @@ TEST(NearnessDiagram, NeverDrivesIntoAnObstacleInsideTheSecurityDistance) {
     const double reach = nd.footprint_extent_m(nd.sector_of(m.direction_rad)) + options.security_distance_m;
     for (const Eigen::Vector2d& p : scan_points(harness::SegmentWorld(walls))) {
       const double ahead = p.dot(along);
-      ASSERT_FALSE(ahead > 0.0 && ahead < reach && std::abs(p.dot(across)) < options.half_width_m)
+      ASSERT_FALSE(ahead > 0.0 && ahead < reach && std::abs(p.dot(across)) < (0.5 * options.footprint.width_m))
           << "trial " << trial << " direction " << rad_to_deg(m.direction_rad) << " " << to_string(m.situation);
     }
   }

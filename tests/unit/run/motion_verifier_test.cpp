@@ -1,5 +1,6 @@
 // The run's verification step by step: a contact the continuous check finds within a
 // step, with both ends of the step clear, counts as a collision and as zero clearance.
+#include "formation/robot/robot_model.h"
 #include "harness/run/motion_verifier.h"
 
 #include <limits>
@@ -10,6 +11,9 @@
 
 namespace harness {
 namespace {
+
+// A Pioneer 3-AT footprint (RobotModel) at T_world_box.
+OrientedBox pioneer_at(const formation::Pose2& T_world_box) { return place(formation::RobotModel{}.footprint, T_world_box); }
 
 // A 4 m x 4 m map of 0.05 m cells with one wall a cell thin: x in [2, 2.05), y in [1, 3).
 formation::OccupancyMap map_with_a_thin_wall() {
@@ -28,16 +32,16 @@ RunResult fresh_result() {
 }
 
 TEST(MotionVerifier, ATouchWithinAStepIsACollisionAndZeroClearance) {
-  const OrientedBox start{formation::Pose2{{1.5, 2.0}, 0.0}};
+  const OrientedBox start = pioneer_at(formation::Pose2{{1.5, 2.0}, 0.0});
   MotionVerifier verifier(map_with_a_thin_wall(), {start}, {"leader"});
   RunResult result = fresh_result();
   // A step that ends 0.2 m short of the wall: clear, and the clearance closed form.
-  const OrientedBox short_of_it{formation::Pose2{{1.545, 2.0}, 0.0}};
+  const OrientedBox short_of_it = pioneer_at(formation::Pose2{{1.545, 2.0}, 0.0});
   verifier.check_step({start}, {short_of_it}, 0.01, {}, true, &result);
   EXPECT_TRUE(result.collision_free);
   EXPECT_NEAR(result.min_clearance_m, 2.0 - 1.545 - 0.255, 1e-9);
   // Through the wall in one step, clear of it at the end (0.2 m beyond).
-  const OrientedBox beyond{formation::Pose2{{2.505, 2.0}, 0.0}};
+  const OrientedBox beyond = pioneer_at(formation::Pose2{{2.505, 2.0}, 0.0});
   verifier.check_step({short_of_it}, {beyond}, 0.02, {}, true, &result);
   EXPECT_FALSE(result.collision_free);
   EXPECT_NE(result.collision_description.find("leader"), std::string::npos) << result.collision_description;

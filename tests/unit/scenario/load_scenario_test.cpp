@@ -133,6 +133,8 @@ TEST_F(ScenarioFiles, RejectsBadValues) {
   expect_rejected(std::string(kGood) + "duration_s: long\n", {"duration_s", "'long'"});
   expect_rejected(std::string(kGood) + "people: [{path: [], speed_mps: 1}]\n", {"people[0].path"});
   expect_rejected("goal: [25, 0]\n", {"start", "missing"});
+  // The robots are the formation config's robot model, described once.
+  expect_rejected(std::string(kGood) + "robot: {length_m: 0.51, width_m: 0.50}\n", {"robot", "moved", "formation config"});
   expect_rejected(std::string(kGood) + "faults: {scan_drop: 2}\n", {"faults.scan_drop", "[0, 1]", "2"});
   expect_rejected(std::string(kGood) + "faults: {radio_blackout: {robot: ghost, from_s: 1, duration_s: 2}}\n",
                   {"faults.radio_blackout.robot", "'ghost'", "not a robot"});

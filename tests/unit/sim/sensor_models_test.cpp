@@ -126,15 +126,15 @@ TEST(SimulatedLaser, CulledScanReadsWhatTestingEveryBeamReads) {
   }
 }
 
-DriveModel unlimited_drive() {
-  DriveModel model;
+formation::RobotModel unlimited_drive() {
+  formation::RobotModel model;
   model.limits.max_linear_accel_mps2 = model.limits.max_angular_accel_radps2 = 1e6;
   model.limits.deadband_linear_mps = model.limits.deadband_angular_radps = 0.0;
   return model;
 }
 
 TEST(DiffDriveRobot, SpeedFollowsTheCommandWithItsLag) {
-  DriveModel model = unlimited_drive();
+  formation::RobotModel model = unlimited_drive();
   DiffDriveRobot robot(formation::Pose2{}, model);
   robot.command({0.5, 0.0});
   for (int k = 0; k < 30; ++k) robot.step(0.01);
@@ -144,7 +144,7 @@ TEST(DiffDriveRobot, SpeedFollowsTheCommandWithItsLag) {
 }
 
 TEST(DiffDriveRobot, AccelerationAndSpeedLimitsAndDeadBandHold) {
-  DriveModel model;  // a Pioneer's limits
+  formation::RobotModel model;  // a Pioneer's limits
   DiffDriveRobot robot(formation::Pose2{}, model);
   robot.command({5.0, 5.0});
   double previous = 0.0;
@@ -163,7 +163,7 @@ TEST(DiffDriveRobot, AccelerationAndSpeedLimitsAndDeadBandHold) {
 }
 
 TEST(Localisation, NoiseHasItsDeviations) {
-  DiffDriveRobot robot(formation::Pose2{{1.0, -1.0}, 0.5}, DriveModel{});
+  DiffDriveRobot robot(formation::Pose2{{1.0, -1.0}, 0.5}, formation::RobotModel{});
   LocalisationModel model;
   std::mt19937_64 generator = component_generator(3, 2);
   double sum_sq_x = 0.0, sum_sq_theta = 0.0;

@@ -1,5 +1,6 @@
 // Verification geometry: merged wall boxes, clearances against closed forms, and
 // continuous checks that catch a robot tunnelling through a thin wall.
+#include "formation/robot/robot_model.h"
 #include "harness/verify/collision_world.h"
 
 #include <cmath>
@@ -10,6 +11,9 @@
 
 namespace harness {
 namespace {
+
+// A Pioneer 3-AT footprint (RobotModel) at T_world_box.
+OrientedBox pioneer_at(const formation::Pose2& T_world_box) { return place(formation::RobotModel{}.footprint, T_world_box); }
 
 // A 10 m x 4 m map of 0.05 m cells: an L of walls, and a 1-cell-thin wall at x = 5.
 formation::OccupancyMap map_with_walls() {
@@ -42,17 +46,17 @@ TEST(CollisionWorld, ClearanceToTheNearestWall) {
   const CollisionWorld world(map_with_walls(), 1.0);
   // A 0.51 x 0.50 footprint at (3, 1.0): its lower face at y = 0.75, the floor wall's top
   // at y = 0.05.
-  EXPECT_NEAR(world.clearance_m({formation::Pose2{{3.0, 1.0}, 0.0}}), 0.70, 1e-9);
+  EXPECT_NEAR(world.clearance_m(pioneer_at(formation::Pose2{{3.0, 1.0}, 0.0})), 0.70, 1e-9);
   // Turned 90 degrees, the 0.51 m length is along y.
-  EXPECT_NEAR(world.clearance_m({formation::Pose2{{3.0, 1.0}, M_PI / 2.0}}), 1.0 - 0.255 - 0.05, 1e-9);
+  EXPECT_NEAR(world.clearance_m(pioneer_at(formation::Pose2{{3.0, 1.0}, M_PI / 2.0})), 1.0 - 0.255 - 0.05, 1e-9);
   // Beside the thin wall: 4.5 - 0.255 from x = 4.745 to 5.
-  EXPECT_NEAR(world.clearance_m({formation::Pose2{{4.5, 2.0}, 0.0}}), 5.0 - 4.5 - 0.255, 1e-9);
-  EXPECT_EQ(world.clearance_m({formation::Pose2{{5.0, 2.0}, 0.0}}), 0.0);  // overlapping
+  EXPECT_NEAR(world.clearance_m(pioneer_at(formation::Pose2{{4.5, 2.0}, 0.0})), 5.0 - 4.5 - 0.255, 1e-9);
+  EXPECT_EQ(world.clearance_m(pioneer_at(formation::Pose2{{5.0, 2.0}, 0.0})), 0.0);  // overlapping
 }
 
 TEST(CollisionWorld, ContinuousCheckCatchesTunnellingThroughAThinWall) {
   const CollisionWorld world(map_with_walls(), 1.0);
-  const OrientedBox before{formation::Pose2{{4.5, 2.0}, 0.0}};
+  const OrientedBox before = pioneer_at(formation::Pose2{{4.5, 2.0}, 0.0});
   const formation::Pose2 after{{5.6, 2.0}, 0.0};
   // Both end poses are clear of the wall ...
   EXPECT_GT(world.clearance_m(before), 0.2);
@@ -66,18 +70,18 @@ TEST(CollisionWorld, ContinuousCheckCatchesTunnellingThroughAThinWall) {
 }
 
 TEST(CollisionWorld, FootprintsDistanceAndSweepPastEachOther) {
-  const OrientedBox a{formation::Pose2{{0.0, 0.0}, 0.0}}, b{formation::Pose2{{1.0, 0.0}, 0.0}};
+  const OrientedBox a = pioneer_at(formation::Pose2{{0.0, 0.0}, 0.0}), b = pioneer_at(formation::Pose2{{1.0, 0.0}, 0.0});
   EXPECT_NEAR(CollisionWorld::distance_between(a, b), 1.0 - 0.51, 1e-9);
-  EXPECT_EQ(CollisionWorld::distance_between(a, {formation::Pose2{{0.3, 0.0}, 0.0}}), 0.0);
+  EXPECT_EQ(CollisionWorld::distance_between(a, pioneer_at(formation::Pose2{{0.3, 0.0}, 0.0})), 0.0);
   // Swapping places head-on collides; passing side by side does not.
   EXPECT_TRUE(CollisionWorld::sweep_pair(a, b.T_world_box, b, a.T_world_box).collides);
-  const OrientedBox c{formation::Pose2{{1.0, 0.6}, 0.0}};
+  const OrientedBox c = pioneer_at(formation::Pose2{{1.0, 0.6}, 0.0});
   EXPECT_FALSE(CollisionWorld::sweep_pair(a, formation::Pose2{{1.0, 0.0}, 0.0}, c,
                                           formation::Pose2{{0.0, 0.6}, 0.0}).collides);
 }
 
 TEST(SweepReach, BoundsEveryPointsTravel) {
-  const OrientedBox box{formation::Pose2{{0.0, 0.0}, 0.0}};
+  const OrientedBox box = pioneer_at(formation::Pose2{{0.0, 0.0}, 0.0});
   EXPECT_NEAR(sweep_reach_m(box, formation::Pose2{{0.3, 0.4}, 0.0}), 0.5, 1e-12);
   EXPECT_NEAR(sweep_reach_m(box, formation::Pose2{{0.0, 0.0}, 0.2}), 0.2 * 0.5 * std::hypot(0.51, 0.50), 1e-12);
 }

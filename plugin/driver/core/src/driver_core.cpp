@@ -20,18 +20,24 @@ RobotState to_state(double stamp_s, const PlayerPose2d& pose, const PlayerPose2d
 
 }  // namespace
 
+namespace {
+
+// The leader's G_L: the planner-reactor on the cfg's map, or the straight line without one.
+std::unique_ptr<LeaderAttraction> leader_attraction(const DriverOptions& options) {
+  if (!options.is_leader) return nullptr;
+  if (options.leader_map) {
+    return std::make_unique<PlannerReactor>(options.leader_map->to_occupancy_grid(), options.formation.planner);
+  }
+  return std::make_unique<StraightLineAttraction>(options.formation.attraction);
+}
+
+}  // namespace
+
 DriverCore::DriverCore(const DriverOptions& options)
     : options_(options),
-      controller_(options.formation, options.self),
+      cycle_(options.formation, options.self, leader_attraction(options)),
       team_(options.formation.formation.robot_count()) {
-  if (options_.is_leader) {
-    if (options_.leader_map) {
-      attraction_ = std::make_unique<PlannerReactor>(options_.leader_map->to_occupancy_grid(), options_.formation.planner);
-    } else {
-      attraction_ = std::make_unique<StraightLineAttraction>(options_.formation.attraction);
-    }
-    if (options_.initial_goal) set_goal(*options_.initial_goal);
-  }
+  if (options_.is_leader && options_.initial_goal) set_goal(*options_.initial_goal);
 }
 
 void DriverCore::on_own_state(double stamp_s, const PlayerPose2d& pose, const PlayerPose2d& velocity) {
@@ -65,7 +71,7 @@ void DriverCore::on_scan(double stamp_s, const PlayerLaserScan& scan, const Pose
 void DriverCore::set_goal(const GoalPose& goal) {
   if (!options_.is_leader) return;
   goal_ = goal;
-  attraction_->set_goal(goal.position_world_m);
+  cycle_.attraction()->set_goal(goal.position_world_m);
 }
 
 DriverCycle DriverCore::cycle(double now_s) {
@@ -76,8 +82,8 @@ DriverCycle DriverCore::cycle(double now_s) {
                       ? goal_.has_value()
                       : own_.has_value() && std::any_of(team_.begin(), team_.end(), [](const auto& s) { return s.has_value(); });
   if (!result.active || !own_) return result;
-  const ControllerOptions& timeouts = options_.formation.controller;
-  ControlInput input;
+  const InputCheckOptions& timeouts = options_.formation.controller.inputs;
+  ControlInput& input = input_;
   input.now_s = now_s;
   input.own = *own_;
   // An input device that stalls leaves the robot without a position: its state counts as
@@ -87,28 +93,25 @@ DriverCycle DriverCore::cycle(double now_s) {
   }
   // Odometry that has gone quiet is not used: the memory falls back to the world frame
   // (and forgets, since its frame changed).
+  input.T_odom_robot.reset();
   if (T_odom_robot_ && now_s - odometry_stamp_s_ <= timeouts.teammate_timeout_s) input.T_odom_robot = T_odom_robot_;
   input.scan = scan_ ? &*scan_ : nullptr;
-  // The leader's planner gets no scan once the laser has gone quiet, and asks to stop
-  // (kNoScan); followers judge their scan's age themselves.
-  if (options_.is_leader) input.scan = leader_scan_if_fresh(input.scan, now_s, timeouts);
   input.team = team_;
+  const ControlOutput& output = cycle_.step(&input);
   if (options_.is_leader) {
-    input.attraction = attraction_->compute(*own_, input.scan, now_s);
-    result.status = input.attraction.status;
+    result.status = cycle_.attraction_status();
     result.goal_reached = result.status == AttractionStatus::kGoalReached;
-    if (const auto* planner = dynamic_cast<const PlannerReactor*>(attraction_.get())) {
-      result.waypoints_world_m = planner->status().global_path;
-      result.plan_valid = planner->status().plan_valid;
+    if (const std::optional<PlanView> plan = cycle_.plan()) {
+      result.waypoints_world_m = *plan->path_world_m;
+      result.plan_valid = plan->valid;
     }
   }
-  controller_.step(input, &output_);
-  result.command = {output_.command.linear_mps, 0.0, output_.command.angular_radps};
-  result.safe_stop = output_.diagnostics.safe_stop;
+  result.command = {output.command.linear_mps, 0.0, output.command.angular_radps};
+  result.safe_stop = output.diagnostics.safe_stop;
   if (scan_) {
     PlayerLaserScan used = player_scan_;
     std::fill(used.ranges_m.begin(), used.ranges_m.end(), used.max_range_m);
-    const ScanPoints& kept = output_.diagnostics.scan.kept;
+    const ScanPoints& kept = output.diagnostics.scan.kept;
     for (std::size_t k = 0; k < kept.beam_indices.size(); ++k) {
       const std::size_t beam = kept.beam_indices[k];
       if (beam < used.ranges_m.size()) used.ranges_m[beam] = player_scan_.ranges_m[beam];

@@ -121,20 +121,20 @@ DriverOptions parse_driver_options(const CfgSource& cfg) {
   if (in.numbers("max_speed", &pair)) {
     in.positive("max_speed", pair[0], "linear");
     in.positive("max_speed", pair[1], "angular");
-    f.motion_limits.max_forward_mps = pair[0];
-    f.motion_limits.max_angular_radps = pair[1] * kDegree;
+    f.robot.limits.max_forward_mps = pair[0];
+    f.robot.limits.max_angular_radps = pair[1] * kDegree;
   }
   if (in.numbers("max_accel", &pair)) {
     in.positive("max_accel", pair[0], "linear");
     in.positive("max_accel", pair[1], "angular");
-    f.motion_limits.max_linear_accel_mps2 = pair[0];
-    f.motion_limits.max_angular_accel_radps2 = pair[1] * kDegree;
+    f.robot.limits.max_linear_accel_mps2 = pair[0];
+    f.robot.limits.max_angular_accel_radps2 = pair[1] * kDegree;
   }
   if (in.numbers("deadband", &pair)) {
     in.non_negative("deadband", pair[0], "linear");
     in.non_negative("deadband", pair[1], "angular");
-    f.motion_limits.deadband_linear_mps = pair[0];
-    f.motion_limits.deadband_angular_radps = pair[1] * kDegree;
+    f.robot.limits.deadband_linear_mps = pair[0];
+    f.robot.limits.deadband_angular_radps = pair[1] * kDegree;
   }
   std::array<double, 1> one{};
   if (in.numbers("security_distance", &one)) {
@@ -156,18 +156,18 @@ DriverOptions parse_driver_options(const CfgSource& cfg) {
   }
   if (in.numbers("stale_timeout", &one)) {
     in.positive("stale_timeout", one[0]);
-    f.controller.teammate_timeout_s = one[0];
+    f.controller.inputs.teammate_timeout_s = one[0];
   }
   if (in.numbers("scan_timeout", &one)) {
     in.positive("scan_timeout", one[0]);
-    f.controller.scan_timeout_s = one[0];
+    f.controller.inputs.scan_timeout_s = one[0];
   }
   if (in.has("safe_behaviour")) {
     const std::string behaviour = in.text("safe_behaviour");
     if (behaviour == "brake") {
-      f.controller.stale_teammate_policy = StaleTeammatePolicy::kBrake;
+      f.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kBrake;
     } else if (behaviour == "drop_links") {
-      f.controller.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+      f.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
     } else {
       in.fail("safe_behaviour", "must be brake or drop_links, got '" + behaviour + "'");
     }

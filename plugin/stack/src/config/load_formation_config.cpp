@@ -243,8 +243,8 @@ void read_environment(const Context& ctx, const YAML::Node& node, EnvironmentFor
   r.finish();
 }
 
-void read_motion_model(const Context& ctx, const YAML::Node& node, MotionModelParameters* m) {
-  MapReader r(ctx, node, "motion_model");
+void read_dynamics(const Context& ctx, const YAML::Node& node, MotionModelParameters* m) {
+  MapReader r(ctx, node, "robot.dynamics");
   m->mass_kg = r.real("mass_kg", m->mass_kg, positive());
   m->wheel_radius_m = r.real("wheel_radius_m", m->wheel_radius_m, positive());
   m->half_track_m = r.real("half_track_m", m->half_track_m, positive());
@@ -255,8 +255,8 @@ void read_motion_model(const Context& ctx, const YAML::Node& node, MotionModelPa
   r.finish();
 }
 
-void read_motion_limits(const Context& ctx, const YAML::Node& node, MotionLimits* l) {
-  MapReader r(ctx, node, "motion_limits");
+void read_limits(const Context& ctx, const YAML::Node& node, MotionLimits* l) {
+  MapReader r(ctx, node, "robot.limits");
   l->max_forward_mps = r.real("max_forward_mps", l->max_forward_mps, positive());
   l->max_reverse_mps = r.real("max_reverse_mps", l->max_reverse_mps, non_negative());
   l->max_angular_radps = r.angle_deg("max_angular_deg_per_s", l->max_angular_radps, positive());
@@ -268,40 +268,73 @@ void read_motion_limits(const Context& ctx, const YAML::Node& node, MotionLimits
       r.angle_deg("deadband_angular_deg_per_s", l->deadband_angular_radps, non_negative());
   r.finish();
   if (l->deadband_linear_mps >= l->max_forward_mps) {
-    ctx.fail(node["deadband_linear_mps"], "motion_limits.deadband_linear_mps",
+    ctx.fail(node["deadband_linear_mps"], "robot.limits.deadband_linear_mps",
              "must be below max_forward_mps, or the robot can never move");
   }
 }
 
-void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptions* c) {
-  MapReader r(ctx, node, "controller");
-  c->control_period_s = r.real("control_period_s", c->control_period_s, positive());
+void read_robot(const Context& ctx, const YAML::Node& node, RobotModel* robot) {
+  MapReader r(ctx, node, "robot");
+  MapReader f(ctx, r.child("footprint"), "robot.footprint");
+  robot->footprint.length_m = f.real("length_m", robot->footprint.length_m, positive());
+  robot->footprint.width_m = f.real("width_m", robot->footprint.width_m, positive());
+  f.finish();
+  robot->actuator_time_constant_s =
+      r.real("actuator_time_constant_s", robot->actuator_time_constant_s, non_negative());
+  read_dynamics(ctx, r.child("dynamics"), &robot->dynamics);
+  read_limits(ctx, r.child("limits"), &robot->limits);
+  r.finish();
+}
+
+void read_inputs(const Context& ctx, const YAML::Node& node, InputCheckOptions* c) {
+  MapReader r(ctx, node, "controller.inputs");
   c->teammate_timeout_s = r.real("teammate_timeout_s", c->teammate_timeout_s, positive());
   c->scan_timeout_s = r.real("scan_timeout_s", c->scan_timeout_s, positive());
   c->stale_teammate_policy = r.choice<StaleTeammatePolicy>(
       "stale_teammate_policy", c->stale_teammate_policy,
       {{"brake", StaleTeammatePolicy::kBrake}, {"drop_links", StaleTeammatePolicy::kDropLinks}});
+  r.finish();
+}
+
+void read_governor(const Context& ctx, const YAML::Node& node, SafetyGovernorOptions* g) {
+  MapReader r(ctx, node, "controller.governor");
+  MapReader b(ctx, r.child("braking_limit"), "controller.governor.braking_limit");
+  BrakingLimitOptions& braking = g->braking_limit;
+  braking.enabled = b.boolean("enabled", braking.enabled);
+  braking.stop_margin_m = b.real("stop_margin_m", braking.stop_margin_m, non_negative());
+  braking.teammate_position_sigmas = b.real("teammate_position_sigmas", braking.teammate_position_sigmas, non_negative());
+  braking.return_memory_s = b.real("return_memory_s", braking.return_memory_s, non_negative());
+  b.finish();
+
+  MapReader w(ctx, r.child("give_way"), "controller.governor.give_way");
+  GiveWayOptions& give_way = g->give_way;
+  give_way.enabled = w.boolean("enabled", give_way.enabled);
+  give_way.ahead_m = w.real("ahead_m", give_way.ahead_m, positive());
+  give_way.behind_m = w.real("behind_m", give_way.behind_m, non_negative());
+  give_way.side_m = w.real("side_m", give_way.side_m, positive());
+  give_way.speed_mps = w.real("speed_mps", give_way.speed_mps, non_negative());
+  w.finish();
+
+  MapReader s(ctx, r.child("stall_relief"), "controller.governor.stall_relief");
+  StallReliefOptions& stall = g->stall_relief;
+  stall.enabled = s.boolean("enabled", stall.enabled);
+  stall.stall_time_s = s.real("stall_time_s", stall.stall_time_s, positive());
+  stall.stall_distance_m = s.real("stall_distance_m", stall.stall_distance_m, positive());
+  stall.release_distance_m = s.real("release_distance_m", stall.release_distance_m, positive());
+  stall.back_off = s.boolean("back_off", stall.back_off);
+  stall.back_off_distance_m = s.real("back_off_distance_m", stall.back_off_distance_m, positive());
+  stall.back_off_speed_mps = s.real("back_off_speed_mps", stall.back_off_speed_mps, positive());
+  s.finish();
+  r.finish();
+}
+
+void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptions* c) {
+  MapReader r(ctx, node, "controller");
+  c->control_period_s = r.real("control_period_s", c->control_period_s, positive());
   c->max_total_force_N = r.real("max_total_force_N", c->max_total_force_N, positive());
   c->drive_backward = r.boolean("drive_backward", c->drive_backward);
-  c->braking_limit = r.boolean("braking_limit", c->braking_limit);
-  c->footprint_length_m = r.real("footprint_length_m", c->footprint_length_m, positive());
-  c->footprint_width_m = r.real("footprint_width_m", c->footprint_width_m, positive());
-  c->stop_margin_m = r.real("stop_margin_m", c->stop_margin_m, non_negative());
-  c->actuator_time_constant_s = r.real("actuator_time_constant_s", c->actuator_time_constant_s, non_negative());
-  c->teammate_position_sigmas = r.real("teammate_position_sigmas", c->teammate_position_sigmas, non_negative());
-  c->return_memory_s = r.real("return_memory_s", c->return_memory_s, non_negative());
-  c->give_way = r.boolean("give_way", c->give_way);
-  c->give_way_ahead_m = r.real("give_way_ahead_m", c->give_way_ahead_m, positive());
-  c->give_way_behind_m = r.real("give_way_behind_m", c->give_way_behind_m, non_negative());
-  c->give_way_side_m = r.real("give_way_side_m", c->give_way_side_m, positive());
-  c->give_way_speed_mps = r.real("give_way_speed_mps", c->give_way_speed_mps, non_negative());
-  c->stall_relief = r.boolean("stall_relief", c->stall_relief);
-  c->stall.stall_time_s = r.real("stall_time_s", c->stall.stall_time_s, positive());
-  c->stall.stall_distance_m = r.real("stall_distance_m", c->stall.stall_distance_m, positive());
-  c->stall.release_distance_m = r.real("stall_release_distance_m", c->stall.release_distance_m, positive());
-  c->stall.back_off = r.boolean("stall_back_off", c->stall.back_off);
-  c->stall.back_off_distance_m = r.real("stall_back_off_distance_m", c->stall.back_off_distance_m, positive());
-  c->stall.back_off_speed_mps = r.real("stall_back_off_speed_mps", c->stall.back_off_speed_mps, positive());
+  read_inputs(ctx, r.child("inputs"), &c->inputs);
+  read_governor(ctx, r.child("governor"), &c->governor);
   r.finish();
 }
 
@@ -313,7 +346,7 @@ void read_attraction(const Context& ctx, const YAML::Node& node, StraightLineAtt
   r.finish();
 }
 
-void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOptions* p) {
+void read_planner(const Context& ctx, const YAML::Node& node, const RobotModel& robot, PlannerReactorOptions* p) {
   MapReader r(ctx, node, "planner");
   p->global_inflation_radius_m = r.real("global_inflation_radius_m", p->global_inflation_radius_m, non_negative());
   p->prior_wall_tolerance_m = r.real("prior_wall_tolerance_m", p->prior_wall_tolerance_m, non_negative());
@@ -338,16 +371,13 @@ void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOpti
   MapReader nd(ctx, nd_node, "planner.nd");
   NearnessDiagramOptions& o = p->nd;
   o.sector_count = nd.integer("sector_count", o.sector_count, 8);
-  o.front_m = nd.real("front_m", o.front_m, positive());
-  o.back_m = nd.real("back_m", o.back_m, positive());
-  o.half_width_m = nd.real("half_width_m", o.half_width_m, positive());
   o.security_distance_m = nd.real("security_distance_m", o.security_distance_m, positive());
   o.discontinuity_m = nd.real("discontinuity_m", o.discontinuity_m, positive());
   o.max_range_m = nd.real("max_range_m", o.max_range_m, positive());
   nd.finish();
-  if (o.discontinuity_m <= 2.0 * o.half_width_m) {
+  if (o.discontinuity_m <= robot.footprint.width_m) {
     ctx.fail(nd_node["discontinuity_m"], "planner.nd.discontinuity_m",
-             "must exceed the robot's width (2 half_width_m), or no gap lets it through");
+             "must exceed the robot's width (robot.footprint.width_m), or no gap lets it through");
   }
   const double half_window_m = 0.5 * p->local_window_cells * p->local_resolution_m;
   if (p->local_goal_margin_m >= half_window_m) {
@@ -355,6 +385,58 @@ void read_planner(const Context& ctx, const YAML::Node& node, PlannerReactorOpti
              "must be below half the local window (" + std::to_string(half_window_m) + " m)");
   }
   r.finish();
+}
+
+// Keys of earlier versions of the format, and where they live now: a config written for
+// one is refused with the new place named rather than as an unknown key.
+void refuse_moved_keys(const Context& ctx, const YAML::Node& root) {
+  static const std::pair<const char*, const char*> kMoved[] = {
+      {"motion_model", "robot.dynamics"},
+      {"motion_limits", "robot.limits"},
+      {"controller.footprint_length_m", "robot.footprint.length_m"},
+      {"controller.footprint_width_m", "robot.footprint.width_m"},
+      {"controller.actuator_time_constant_s", "robot.actuator_time_constant_s"},
+      {"controller.teammate_timeout_s", "controller.inputs.teammate_timeout_s"},
+      {"controller.scan_timeout_s", "controller.inputs.scan_timeout_s"},
+      {"controller.stale_teammate_policy", "controller.inputs.stale_teammate_policy"},
+      {"controller.braking_limit", "controller.governor.braking_limit.enabled"},
+      {"controller.stop_margin_m", "controller.governor.braking_limit.stop_margin_m"},
+      {"controller.teammate_position_sigmas", "controller.governor.braking_limit.teammate_position_sigmas"},
+      {"controller.return_memory_s", "controller.governor.braking_limit.return_memory_s"},
+      {"controller.give_way", "controller.governor.give_way.enabled"},
+      {"controller.give_way_ahead_m", "controller.governor.give_way.ahead_m"},
+      {"controller.give_way_behind_m", "controller.governor.give_way.behind_m"},
+      {"controller.give_way_side_m", "controller.governor.give_way.side_m"},
+      {"controller.give_way_speed_mps", "controller.governor.give_way.speed_mps"},
+      {"controller.stall_relief", "controller.governor.stall_relief.enabled"},
+      {"controller.stall_time_s", "controller.governor.stall_relief.stall_time_s"},
+      {"controller.stall_distance_m", "controller.governor.stall_relief.stall_distance_m"},
+      {"controller.stall_release_distance_m", "controller.governor.stall_relief.release_distance_m"},
+      {"controller.stall_back_off", "controller.governor.stall_relief.back_off"},
+      {"controller.stall_back_off_distance_m", "controller.governor.stall_relief.back_off_distance_m"},
+      {"controller.stall_back_off_speed_mps", "controller.governor.stall_relief.back_off_speed_mps"},
+      {"planner.nd.front_m", "robot.footprint (ND keeps the robot's own footprint clear)"},
+      {"planner.nd.back_m", "robot.footprint (ND keeps the robot's own footprint clear)"},
+      {"planner.nd.half_width_m", "robot.footprint (ND keeps the robot's own footprint clear)"},
+  };
+  for (const auto& [old_key, new_key] : kMoved) {
+    // Walk the dotted path through maps only; read through const nodes, which add nothing.
+    YAML::Node node;
+    node.reset(root);
+    std::string rest = old_key;
+    bool found = true;
+    while (found) {
+      const std::size_t dot = rest.find('.');
+      const std::string part = rest.substr(0, dot);
+      const YAML::Node& map = node;
+      found = map.IsMap() && map[part].IsDefined();
+      if (!found) break;
+      node.reset(map[part]);
+      if (dot == std::string::npos) break;
+      rest = rest.substr(dot + 1);
+    }
+    if (found) ctx.fail(node, old_key, std::string("moved: write it as ") + new_key);
+  }
 }
 
 }  // namespace
@@ -365,14 +447,16 @@ FormationConfig parse_formation_config(const std::string& yaml_text, const std::
   FormationConfig config;
   MapReader top(ctx, root, "");
   read_formation(ctx, top.child("formation"), &config);
+  refuse_moved_keys(ctx, root);
+  read_robot(ctx, top.child("robot"), &config.robot);
   read_gains(ctx, top.child("gains"), &config.gains);
   read_scan(ctx, top.child("scan"), &config.scan);
   read_environment(ctx, top.child("environment"), &config.environment);
-  read_motion_model(ctx, top.child("motion_model"), &config.motion_model);
-  read_motion_limits(ctx, top.child("motion_limits"), &config.motion_limits);
   read_controller(ctx, top.child("controller"), &config.controller);
   read_attraction(ctx, top.child("attraction"), &config.attraction);
-  read_planner(ctx, top.child("planner"), &config.planner);
+  read_planner(ctx, top.child("planner"), config.robot, &config.planner);
+  // ND keeps the robot's own footprint clear.
+  config.planner.nd.footprint = config.robot.footprint;
   top.finish();
   return config;
 }

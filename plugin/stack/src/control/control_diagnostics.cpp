@@ -1,5 +1,7 @@
 #include "formation/control/control_diagnostics.h"
 
+#include <limits>
+
 namespace formation {
 
 const char* to_string(SafeStopReason reason) {
@@ -13,6 +15,33 @@ const char* to_string(SafeStopReason reason) {
     case SafeStopReason::kPlannerStop: return "planner_stop";
   }
   return "unknown";
+}
+
+void ControlDiagnostics::reset(double cycle_dt_s, bool leader, std::size_t returns_remembered) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  dt_s = cycle_dt_s;
+  is_leader = leader;
+  safe_stop = SafeStopReason::kNone;
+  stale_teammates.clear();
+  structure.total_world_N.setZero();
+  structure.links.clear();
+  damping_world_N.setZero();
+  environment_world_N.setZero();
+  environment.clear();
+  scan.clear();
+  attraction = Attraction{};
+  total_world_N.setZero();
+  total_robot_N.setZero();
+  total_saturated = false;
+  free_distance_ahead_m = kInfinity;
+  free_turn_left_rad = kInfinity;
+  free_turn_right_rad = kInfinity;
+  memory_in_odometry_frame = false;
+  remembered_returns = returns_remembered;
+  giving_way = false;
+  stall_relief = false;
+  stall_back_off = false;
+  back_off_room_m = kInfinity;
 }
 
 }  // namespace formation

@@ -49,9 +49,10 @@ NearnessDiagram::NearnessDiagram(const NearnessDiagramOptions& options)
     const double a = sector_angle_rad(s);
     const double c = std::cos(a), sn = std::sin(a);
     double t = std::numeric_limits<double>::infinity();
-    if (c > 1e-12) t = std::min(t, options.front_m / c);
-    if (c < -1e-12) t = std::min(t, options.back_m / -c);
-    if (std::abs(sn) > 1e-12) t = std::min(t, options.half_width_m / std::abs(sn));
+    const double half_length_m = 0.5 * options.footprint.length_m, half_width_m = 0.5 * options.footprint.width_m;
+    if (c > 1e-12) t = std::min(t, half_length_m / c);
+    if (c < -1e-12) t = std::min(t, half_length_m / -c);
+    if (std::abs(sn) > 1e-12) t = std::min(t, half_width_m / std::abs(sn));
     extent_[s] = t;
   }
 }
@@ -250,7 +251,7 @@ NdMotion NearnessDiagram::step(const std::vector<Eigen::Vector2d>& obstacles_rob
   const double reach = extent_[sector_of(motion.direction_rad)] + options_.security_distance_m;
   for (const Eigen::Vector2d& p : points_) {
     const double x = p.dot(along);
-    if (x > 0.0 && x < reach && std::abs(p.dot(across)) < options_.half_width_m) {
+    if (x > 0.0 && x < reach && std::abs(p.dot(across)) < 0.5 * options_.footprint.width_m) {
       motion.speed_fraction = 0.0;
       motion.emergency_stop = true;
       break;

@@ -32,6 +32,8 @@ struct Scenario {
   /// unless the scenario names another, e.g. one without an obstacle that appears).
   formation::OccupancyMap world_map;
   formation::OccupancyMap leader_map;
+  /// The formation, and every robot's model (formation.robot): what the controllers
+  /// drive, the simulator moves and the verifier checks.
   formation::FormationConfig formation;
   /// The leader's start pose; the followers start in the rest shape around it.
   formation::Pose2 T_world_leader_start;
@@ -43,15 +45,11 @@ struct Scenario {
   /// The controllers' period in the run, replacing the formation config's [s].
   double control_period_s = 0.1;
   LaserModel laser;
-  DriveModel drive;
   LocalisationModel localisation;
   OdometryModel odometry;
   RadioModel radio;
   std::vector<WalkingPerson> people;
   FaultModel faults;
-  /// Footprint of every robot [m] (a Pioneer 3-AT's).
-  double robot_length_m = 0.51;
-  double robot_width_m = 0.50;
   /// Check clearances and continuous collisions at every physics step.
   bool verify = true;
   /// The paper's observations to check on the run, when the scenario names some.

@@ -5,18 +5,9 @@
 #include "formation/common/pose2.h"
 #include "formation/common/robot_state.h"
 #include "formation/common/velocity_command.h"
-#include "formation/motion/motion_model.h"
+#include "formation/robot/robot_model.h"
 
 namespace harness {
-
-/// How a simulated differential-drive robot answers its commands.
-struct DriveModel {
-  /// The wheels reach a commanded speed as a first-order lag with this time constant [s].
-  double actuator_time_constant_s = 0.15;
-  /// The robot's own limits: speeds, accelerations, and the dead band below which a
-  /// command does not move it (a Pioneer 3-AT's by default).
-  formation::MotionLimits limits;
-};
 
 /// The noise of a robot's localisation: each estimate is the true pose plus Gaussian
 /// noise of these deviations.
@@ -26,10 +17,12 @@ struct LocalisationModel {
 };
 
 /// A simulated differential-drive robot: its true pose and velocity, driven by the last
-/// command it received.
+/// command it received, answering it as the robot model says: the wheels follow a command
+/// through the dead band as a first-order lag (RobotModel::actuator_time_constant_s),
+/// within the limits' accelerations and speeds.
 class DiffDriveRobot {
  public:
-  DiffDriveRobot(const formation::Pose2& T_world_robot, const DriveModel& model);
+  DiffDriveRobot(const formation::Pose2& T_world_robot, const formation::RobotModel& model);
 
   /// Holds `command` until the next one (ignored once the motors have failed).
   void command(const formation::VelocityCommand& command) {
@@ -52,7 +45,7 @@ class DiffDriveRobot {
   const formation::VelocityCommand& velocity() const { return velocity_; }
 
  private:
-  DriveModel model_;
+  formation::RobotModel model_;
   formation::Pose2 T_world_robot_;
   formation::VelocityCommand velocity_;
   formation::VelocityCommand command_;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "formation/config/formation_config.h"
-#include "formation/control/formation_controller.h"
+#include "formation/control/robot_cycle.h"
 #include "formation/control/straight_line_attraction.h"
 #include "harness/sim/segment_world.h"
 
@@ -31,10 +31,10 @@ class KinematicFormationRun {
 
   double now_s() const { return now_s_; }
   const std::vector<formation::RobotState>& states() const { return states_; }
-  const formation::ControlOutput& last_output(formation::RobotIndex robot) const { return outputs_[robot]; }
-  formation::AttractionStatus leader_status() const { return leader_status_; }
+  const formation::ControlOutput& last_output(formation::RobotIndex robot) const { return cycles_[robot].output(); }
+  formation::AttractionStatus leader_status() const { return leader().attraction_status(); }
   const SegmentWorld& world() const { return world_; }
-  const formation::LeaderAttraction& attraction() const { return *attraction_; }
+  const formation::LeaderAttraction& attraction() const { return *leader().attraction(); }
 
   /// RMS over robots of the distance between each robot and where the rest shape, placed
   /// at the leader's current pose, puts it [m].
@@ -44,11 +44,11 @@ class KinematicFormationRun {
   formation::FormationConfig config_;
   SegmentWorld world_;
   LaserSpec laser_;
-  std::vector<formation::FormationController> controllers_;
-  std::unique_ptr<formation::LeaderAttraction> attraction_;
+  const formation::RobotCycle& leader() const { return cycles_[config_.formation.leader]; }
+
+  std::vector<formation::RobotCycle> cycles_;
   std::vector<formation::RobotState> states_;
-  std::vector<formation::ControlOutput> outputs_;
-  formation::AttractionStatus leader_status_ = formation::AttractionStatus::kNoGoal;
+  formation::ControlInput input_;
   double now_s_ = 0.0;
 };
 

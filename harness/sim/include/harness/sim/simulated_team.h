@@ -19,13 +19,12 @@ namespace harness {
 
 /// How every robot of a team is simulated.
 struct TeamModels {
-  DriveModel drive;
+  /// Every robot's body, wheels and limits: the formation config's (RobotModel).
+  formation::RobotModel robot;
   LaserModel laser;
   LocalisationModel localisation;
   OdometryModel odometry;
   RadioModel radio;
-  double robot_length_m = 0.51;  ///< footprint, a Pioneer 3-AT's [m]
-  double robot_width_m = 0.50;
 };
 
 /// The simulated robots of one run: bodies, lasers, odometry, localisation and the radio
@@ -42,7 +41,7 @@ class SimulatedTeam {
   /// Robot k's footprint where it is now.
   OrientedBox footprint(formation::RobotIndex k) const { return footprint_at(robots_[k].pose()); }
   OrientedBox footprint_at(const formation::Pose2& T_world_robot) const {
-    return OrientedBox{T_world_robot, models_.robot_length_m, models_.robot_width_m};
+    return place(models_.robot.footprint, T_world_robot);
   }
 
   /// Every robot localises at `now_s` [s] and broadcasts its estimate, after `adjust` (may

@@ -5,30 +5,18 @@
 
 #include <Eigen/Core>
 
-#include "formation/control/controller_options.h"
+#include "formation/control/control_cycle_config.h"
 #include "formation/control/straight_line_attraction.h"
-#include "formation/environment/environment_force.h"
-#include "formation/environment/scan_pipeline.h"
-#include "formation/motion/motion_model.h"
 #include "formation/planning/planner_reactor_options.h"
-#include "formation/structure/formation_spec.h"
-#include "formation/structure/structure_gains.h"
 
 namespace formation {
 
 /// Everything the formation stack is configured with, as typed and validated values.
 /// Built in one place, load_formation_config(); every default is the struct's own.
-struct FormationConfig {
-  FormationSpec formation;
+struct FormationConfig : ControlCycleConfig {
   /// The rest shape as robot offsets in the leader's frame [m], when the config gave one
   /// (empty otherwise): harnesses place robots with it, reports draw it.
   std::vector<Eigen::Vector2d> shape_offsets_leader_m;
-  StructureGains gains;
-  ScanPipelineOptions scan;
-  EnvironmentForceOptions environment;
-  MotionModelParameters motion_model;
-  MotionLimits motion_limits;
-  ControllerOptions controller;
   StraightLineAttractionOptions attraction;
   /// The leader's planner-reactor (section III-B).
   PlannerReactorOptions planner;

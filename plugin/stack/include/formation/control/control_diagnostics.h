@@ -60,7 +60,7 @@ struct ControlDiagnostics {
   std::size_t remembered_returns = 0;
   /// A follower listed before this one was beside it, so it held back (followers).
   bool giving_way = false;
-  /// The follower was stalled and is relieved (ControllerOptions::stall_relief).
+  /// The follower was stalled and is relieved (StallRelief).
   bool stall_relief = false;
   /// The follower stalled while giving way and backed straight off this cycle
   /// (StallResponse::kBackOff), with this much of its own track behind it free of
@@ -69,6 +69,10 @@ struct ControlDiagnostics {
   bool stall_back_off = false;
   double back_off_room_m = std::numeric_limits<double>::infinity();
   MotionStep motion;
+
+  /// Clears every field for a new cycle over `dt_s` [s], keeping the storage; the one
+  /// place the cycle's diagnostics are reset.
+  void reset(double cycle_dt_s, bool leader, std::size_t returns_remembered);
 };
 
 }  // namespace formation

@@ -5,19 +5,9 @@
 
 #include <Eigen/Core>
 
+#include "formation/robot/footprint.h"
+
 namespace formation {
-
-/// A rectangular footprint centred on the robot's origin (robot frame: x forward, y left).
-struct Footprint {
-  double length_m = 0.51;  ///< along x [m], > 0
-  double width_m = 0.50;   ///< along y [m], > 0
-
-  /// Whether `p_footprint_m` (the footprint's own frame, centred on it, m) lies under the
-  /// footprint, its edges included.
-  bool covers(const Eigen::Vector2d& p_footprint_m) const {
-    return std::abs(p_footprint_m.x()) <= 0.5 * length_m && std::abs(p_footprint_m.y()) <= 0.5 * width_m;
-  }
-};
 
 /// How far the robot's centre can drive forward along the arc of constant curvature
 /// `curvature_per_m` (1/m, positive turning left; 0: straight ahead) before its footprint

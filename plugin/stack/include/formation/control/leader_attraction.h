@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cstddef>
+#include <optional>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "formation/common/laser_scan.h"
@@ -32,6 +36,18 @@ struct Attraction {
   bool saturated = false;
 };
 
+/// The global plan an attraction source follows, as callers show it (reports, the Player
+/// driver's planner interface). The path is the source's own, valid until its next
+/// compute().
+struct PlanView {
+  /// Whether the last cycle had a path from the leader to the goal.
+  bool valid = false;
+  /// How many times the plan was repaired because a cell on or beside it became blocked.
+  std::size_t replans = 0;
+  /// Waypoints from the leader to the goal, world [m].
+  const std::vector<Eigen::Vector2d>* path_world_m = nullptr;
+};
+
 /// The source of the leader's goal force G_L (paper, eq. 6). An interface so that the
 /// straight-line attraction and the planner-reactor of section III-B are interchangeable
 /// in the harness and the Player driver.
@@ -47,6 +63,9 @@ class LeaderAttraction {
   /// G_L for the leader at `leader` (its own state, world) given its latest scan (may be
   /// null when none has arrived) at time `now_s` [s].
   virtual Attraction compute(const RobotState& leader, const LaserScan* scan, double now_s) = 0;
+
+  /// The plan the source follows, or nullopt for a source that does not plan.
+  virtual std::optional<PlanView> plan() const { return std::nullopt; }
 };
 
 }  // namespace formation

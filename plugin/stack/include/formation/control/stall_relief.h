@@ -6,10 +6,13 @@
 
 namespace formation {
 
-/// When a follower counts as stalled, and when it is going again (ControllerOptions'
-/// stall relief). Distances in metres, speeds in metres per second, times in seconds,
-/// positions in any fixed frame (the controller gives the localisation's world frame).
+/// When a follower counts as stalled, and when it is going again (YAML
+/// `controller.governor.stall_relief`). Distances in metres, speeds in metres per second,
+/// times in seconds, positions in any fixed frame (the controller gives the localisation's
+/// world frame).
 struct StallReliefOptions {
+  /// Whether stall relief is on (both its parts; off, a held follower waits).
+  bool enabled = true;
   /// A follower that has not moved stall_distance_m within this long is stalled [s], > 0.
   double stall_time_s = 12.0;
   /// ... this far [m], > 0.

@@ -4,16 +4,17 @@
 
 #include <Eigen/Core>
 
+#include "formation/robot/robot_model.h"
+
 namespace formation {
 
 /// Parameters of the Nearness Diagram (Minguez and Montano, 2004) for a rectangular robot.
 struct NearnessDiagramOptions {
   /// Sectors the plane around the robot is divided into, >= 8.
   int sector_count = 180;
-  /// Footprint, robot frame, centre at the origin [m], > 0.
-  double front_m = 0.255;
-  double back_m = 0.255;
-  double half_width_m = 0.25;
+  /// The footprint ND keeps clear, centred on the robot's origin (robot frame) [m]: the
+  /// robot model's (the config loader sets it from `robot.footprint`).
+  Footprint footprint = RobotModel{}.footprint;
   /// Security distance around the footprint: obstacles nearer than this make the
   /// situation a low-safety one [m], > 0.
   double security_distance_m = 0.4;

@@ -53,6 +53,9 @@ class PlannerReactor final : public LeaderAttraction {
   void set_goal(const Eigen::Vector2d& goal_world_m) override;
   void clear_goal() override;
   Attraction compute(const RobotState& leader, const LaserScan* scan, double now_s) override;
+  std::optional<PlanView> plan() const override {
+    return PlanView{status_.plan_valid, status_.replans, &status_.global_path};
+  }
 
   const PlannerStatus& status() const { return status_; }
   const GlobalObstacleMap& global_map() const { return global_map_; }

@@ -4,8 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "formation/control/formation_controller.h"
-#include "formation/control/leader_attraction.h"
+#include "formation/control/robot_cycle.h"
 #include "formation/driver/driver_options.h"
 
 namespace formation::driver {
@@ -75,12 +74,11 @@ class DriverCore {
   /// Runs one control cycle at `now_s`.
   DriverCycle cycle(double now_s);
   /// What the last cycle's controller computed (for logs and tests).
-  const ControlDiagnostics& diagnostics() const { return output_.diagnostics; }
+  const ControlDiagnostics& diagnostics() const { return cycle_.output().diagnostics; }
 
  private:
   DriverOptions options_;
-  FormationController controller_;
-  std::unique_ptr<LeaderAttraction> attraction_;
+  RobotCycle cycle_;
   std::optional<GoalPose> goal_;
   std::optional<RobotState> own_;
   std::optional<Pose2> T_odom_robot_;
@@ -88,7 +86,7 @@ class DriverCore {
   std::optional<LaserScan> scan_;
   PlayerLaserScan player_scan_;
   std::vector<std::optional<RobotState>> team_;
-  ControlOutput output_;
+  ControlInput input_;
 };
 
 }  // namespace formation::driver

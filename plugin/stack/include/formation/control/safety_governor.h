@@ -1,0 +1,66 @@
+#pragma once
+
+#include <optional>
+
+#include "formation/control/braking_limit.h"
+#include "formation/control/give_way.h"
+#include "formation/control/own_track.h"
+#include "formation/control/stall_relief.h"
+
+namespace formation {
+
+/// Options of the safety governor (YAML `controller.governor`), one block per constraint.
+struct SafetyGovernorOptions {
+  BrakingLimitOptions braking_limit;
+  GiveWayOptions give_way;
+  StallReliefOptions stall_relief;
+};
+
+/// The cycle's fourth stage, beyond the paper: the constraints between the forces and the
+/// motion generator that keep the robot from touching what it knows of.
+///
+/// - BrakingLimit: speed and turn caps that let the footprint stop short of every return,
+///   remembered return and teammate's zone.
+/// - GiveWay: a follower beside an earlier-listed one holds back.
+/// - StallRelief: a follower held in place is relieved (walls it is past push it only
+///   across), or, stalled while giving way, backs straight off over its own track (OwnTrack)
+///   as far as the braking limit's points behind it allow.
+class SafetyGovernor {
+ public:
+  SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec, RobotIndex self,
+                 const RobotModel& robot, double control_period_s);
+
+  /// Followers, before the environment force: records the own track, decides giving way
+  /// and stall relief for this cycle (diag->giving_way, diag->stall_relief).
+  void assess(const ControlInput& input, const InputCheck& inputs, const MemoryFrame::Update& frame,
+              ControlDiagnostics* diag);
+
+  /// The caps on this cycle's command: the braking limit's when it is on and there is a
+  /// scan (`placed_scan`, as EnvironmentStage placed it), then giving way's.
+  SpeedCaps limit(const ControlInput& input, const InputCheck& inputs, const LaserScan* placed_scan,
+                  const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s,
+                  ControlDiagnostics* diag);
+
+  /// The reverse speed of a back-off this cycle [m/s], or nullopt when the follower is not
+  /// backing off, or has no room left (which ends the back-off). Call after limit().
+  std::optional<double> back_off_speed_mps(const ControlInput& input, const MemoryFrame::Update& frame,
+                                           bool has_scan, ControlDiagnostics* diag);
+
+  /// The memory's frame changed or jumped: forget remembered returns and the own track.
+  void forget();
+  bool braking_limit_on() const { return braking_limit_.options().enabled; }
+  std::size_t remembered_returns() const { return braking_limit_.remembered_returns(); }
+
+ private:
+  SafetyGovernorOptions options_;
+  RobotModel robot_;
+  double control_period_s_;
+  BrakingLimit braking_limit_;
+  GiveWay give_way_;
+  StallRelief stall_relief_;
+  OwnTrack own_track_;  // in the memory's frame
+  StallResponse stall_ = StallResponse::kNone;
+  bool giving_way_ = false;
+};
+
+}  // namespace formation

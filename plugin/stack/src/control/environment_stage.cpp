@@ -1,0 +1,20 @@
+#include "formation/control/environment_stage.h"
+
+namespace formation {
+
+EnvironmentStage::EnvironmentStage(const ScanPipelineOptions& scan, const EnvironmentForceOptions& environment)
+    : pipeline_(scan), options_(environment) {}
+
+const LaserScan& EnvironmentStage::perceive(const LaserScan& scan, const Pose2& T_memory_robot, ProcessedScan* out) {
+  const LaserScan& placed = held_scan_.place(scan, T_memory_robot);
+  pipeline_.process(placed, out);
+  return placed;
+}
+
+void EnvironmentStage::compute(const ProcessedScan& scan, const std::optional<LeaderView>& leader, bool relieved,
+                               EnvironmentForce* out) {
+  options_.past_walls_push_only_across = relieved;
+  compute_environment_force(scan.segments_robot, leader, options_, out);
+}
+
+}  // namespace formation

@@ -1,0 +1,80 @@
+#include "formation/control/safety_governor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace formation {
+namespace {
+
+// The own track a backing-off follower may drive back over: poses 2 cm or 2 degrees
+// apart, the newest 300 of them (half a metre of straight track takes 25, a half turn on
+// the spot 90).
+constexpr std::size_t kTrackCapacity = 300;
+constexpr double kTrackSpacing_m = 0.02;
+constexpr double kTrackSpacing_rad = 2.0 * M_PI / 180.0;
+
+}  // namespace
+
+SafetyGovernor::SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec, RobotIndex self,
+                               const RobotModel& robot, double control_period_s)
+    : options_(options),
+      robot_(robot),
+      control_period_s_(control_period_s),
+      braking_limit_(options.braking_limit, robot, control_period_s),
+      give_way_(options.give_way, spec, self),
+      stall_relief_(options.stall_relief),
+      own_track_(kTrackCapacity, kTrackSpacing_m, kTrackSpacing_rad) {}
+
+void SafetyGovernor::forget() {
+  braking_limit_.forget();
+  own_track_.clear();
+}
+
+void SafetyGovernor::assess(const ControlInput& input, const InputCheck& inputs, const MemoryFrame::Update& frame,
+                            ControlDiagnostics* diag) {
+  const StallReliefOptions& stall = options_.stall_relief;
+  // The own track is read only by a back-off.
+  if (stall.enabled && stall.back_off) own_track_.record(frame.T_memory_robot);
+  giving_way_ = give_way_.beside_earlier_follower(input, inputs);
+  stall_ = stall.enabled ? stall_relief_.update(input.now_s, input.own.T_world_robot.translation_m, giving_way_)
+                         : StallResponse::kNone;
+  diag->giving_way = giving_way_;
+  diag->stall_relief = stall_ == StallResponse::kRelief;
+}
+
+SpeedCaps SafetyGovernor::limit(const ControlInput& input, const InputCheck& inputs, const LaserScan* placed_scan,
+                                const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s,
+                                ControlDiagnostics* diag) {
+  SpeedCaps caps;
+  if (braking_limit_on() && placed_scan != nullptr) {
+    caps = braking_limit_.limit(input, inputs, *placed_scan, frame, motion, dt_s, diag);
+  }
+  if (giving_way_) caps.max_forward_mps = std::min(caps.max_forward_mps, options_.give_way.speed_mps);
+  return caps;
+}
+
+std::optional<double> SafetyGovernor::back_off_speed_mps(const ControlInput& input, const MemoryFrame::Update& frame,
+                                                         bool has_scan, ControlDiagnostics* diag) {
+  if (stall_ != StallResponse::kBackOff) return std::nullopt;
+  // Straight back over the own track, as far as it and what the braking limit knows of
+  // behind (remembered returns, teammates' zones) allow, stop margin off. A robot that
+  // cannot reverse at all has no room.
+  double room_m = 0.0;
+  const double max_reverse_mps = robot_.limits.max_reverse_mps;
+  if (braking_limit_on() && has_scan && max_reverse_mps > 0.0) {
+    const double reach_m = options_.stall_relief.back_off_distance_m;
+    room_m = std::min(own_track_.free_distance_back_m(frame.T_memory_robot, robot_.footprint, reach_m,
+                                                      BrakingLimit::kArcStep_m),
+                      braking_limit_.free_distance_back_m(reach_m));
+  }
+  if (room_m >= BrakingLimit::kArcStep_m) {
+    diag->stall_back_off = true;
+    diag->back_off_room_m = room_m;
+    return std::min({options_.stall_relief.back_off_speed_mps, max_reverse_mps,
+                     stopping_speed(room_m, robot_.limits.max_linear_accel_mps2, control_period_s_)});
+  }
+  stall_relief_.stop_back_off(input.now_s, input.own.T_world_robot.translation_m);
+  return std::nullopt;
+}
+
+}  // namespace formation

@@ -1,0 +1,231 @@
+// The control cycle's stages one by one (InputCheck, StructureStage, GiveWay, MemoryFrame,
+// BrakingLimit through the one robot model) and RobotCycle, the per-robot cycle every caller runs.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "formation/config/load_formation_config.h"
+#include "formation/control/braking_limit.h"
+#include "formation/control/formation_controller.h"
+#include "formation/control/give_way.h"
+#include "formation/control/input_check.h"
+#include "formation/control/memory_frame.h"
+#include "formation/control/robot_cycle.h"
+#include "formation/control/straight_line_attraction.h"
+#include "formation/control/structure_stage.h"
+#include "formation/planning/planner_reactor.h"
+#include "harness/sim/segment_world.h"
+#include "free_map.h"
+
+namespace formation {
+namespace {
+
+FormationConfig triangle() {
+  return load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
+}
+
+std::vector<std::optional<RobotState>> team_at_rest(const FormationConfig& config, const Pose2& T_world_leader,
+                                                    double now_s) {
+  std::vector<std::optional<RobotState>> team;
+  for (const Eigen::Vector2d& offset : config.shape_offsets_leader_m) {
+    RobotState state;
+    state.T_world_robot = Pose2{T_world_leader.transform_point(offset), T_world_leader.heading_rad};
+    state.stamp_s = now_s;
+    team.push_back(state);
+  }
+  return team;
+}
+
+ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotState>>& team, const LaserScan* scan,
+                       double now_s) {
+  ControlInput input;
+  input.now_s = now_s;
+  input.own = *team[self];
+  input.scan = scan;
+  input.team = team;
+  return input;
+}
+
+LaserScan scan_of(const harness::SegmentWorld& world, const Pose2& T_world_robot, double stamp_s) {
+  harness::LaserSpec laser;
+  laser.T_robot_sensor = Pose2{{0.16, 0.0}, 0.0};
+  return world.scan(T_world_robot, laser, stamp_s);
+}
+
+TEST(InputCheck, FreshLinkedTeammatesBecomeTheStructuresEndpoints) {
+  FormationConfig config = triangle();
+  auto team = team_at_rest(config, Pose2{}, 5.0);
+  team[2]->stamp_s = 5.0 - 2.0 * config.controller.inputs.teammate_timeout_s;  // right: stale
+  const LaserScan scan = scan_of(harness::SegmentWorld({}), team[1]->T_world_robot, 5.0);
+
+  ControlDiagnostics diag;
+  InputCheck brake(config.formation, 1, config.controller.inputs);  // policy kBrake
+  EXPECT_EQ(brake.check(input_for(1, team, &scan, 5.0), &diag), SafeStopReason::kTeammateStale);
+  EXPECT_EQ(diag.stale_teammates, std::vector<RobotIndex>{2});
+
+  config.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  InputCheck drop(config.formation, 1, config.controller.inputs);
+  diag.stale_teammates.clear();
+  EXPECT_EQ(drop.check(input_for(1, team, &scan, 5.0), &diag), std::nullopt);
+  ASSERT_TRUE(drop.endpoints()[0].has_value());
+  ASSERT_TRUE(drop.endpoints()[1].has_value());  // its own
+  EXPECT_FALSE(drop.endpoints()[2].has_value());
+  EXPECT_EQ(drop.endpoints()[0]->p_world_m, team[0]->T_world_robot.translation_m);
+  EXPECT_TRUE(drop.fresh(0));
+  EXPECT_FALSE(drop.fresh(1));  // its own slot is not a teammate
+  EXPECT_FALSE(drop.fresh(2));
+  EXPECT_TRUE(drop.leader_fresh());
+
+  // Without a scan a follower must not move; the leader needs none.
+  EXPECT_EQ(drop.check(input_for(1, team, nullptr, 5.0), &diag), SafeStopReason::kNoScan);
+  InputCheck leader(config.formation, 0, config.controller.inputs);
+  EXPECT_EQ(leader.check(input_for(0, team, nullptr, 5.0), &diag), std::nullopt);
+}
+
+TEST(StructureStage, IsEquationOneWithTheLeadersHeadingAsTheReference) {
+  const FormationConfig config = triangle();
+  auto team = team_at_rest(config, Pose2{{1.0, 2.0}, 0.4}, 0.0);
+  team[1]->T_world_robot.translation_m += Eigen::Vector2d(0.3, -0.2);  // stretched off its rest place
+  team[1]->linear_velocity_mps = 0.2;
+  const LaserScan scan = scan_of(harness::SegmentWorld({}), team[1]->T_world_robot, 0.0);
+  const ControlInput input = input_for(1, team, &scan, 0.0);
+  InputCheck inputs(config.formation, 1, config.controller.inputs);
+  ControlDiagnostics diag;
+  ASSERT_EQ(inputs.check(input, &diag), std::nullopt);
+
+  StructureStage(config.formation, config.gains, 1).compute(input, inputs, &diag);
+  StructureForce expected;
+  compute_structure_force(config.formation, config.gains, 1, inputs.endpoints(), 0.4, &expected);
+  EXPECT_EQ(diag.structure.total_world_N, expected.total_world_N);
+  EXPECT_GT(diag.structure.total_world_N.norm(), 0.0);
+  EXPECT_EQ(diag.damping_world_N, body_damping_force_world(team[1]->velocity_world_mps(), config.gains));
+}
+
+// Follower 2 has turned a quarter turn towards follower 1, which is 1.0 m to its left along
+// the leader's heading: along its own heading follower 1 is "ahead", beyond ahead_m.
+TEST(GiveWay, BesideIsJudgedAlongTheLeadersHeadingWhenTheLeaderIsFresh) {
+  FormationConfig config = triangle();
+  auto team = team_at_rest(config, Pose2{}, 0.0);
+  team[2]->T_world_robot = Pose2{{-1.2, -0.5}, M_PI / 2.0};
+  team[1]->T_world_robot = Pose2{{-1.2, 0.5}, 0.0};
+  const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
+  const GiveWay give_way(config.controller.governor.give_way, config.formation, 2);
+  ControlDiagnostics diag;
+
+  InputCheck inputs(config.formation, 2, config.controller.inputs);
+  ASSERT_EQ(inputs.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
+  EXPECT_TRUE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+
+  // The leader stale (dropped links): along its own heading follower 1 is 1.0 m ahead.
+  config.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
+  team[0]->stamp_s = -10.0;
+  InputCheck without_leader(config.formation, 2, config.controller.inputs);
+  ASSERT_EQ(without_leader.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
+  EXPECT_FALSE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), without_leader));
+
+  // Follower 1 never gives way to follower 2, listed after it; nor does anyone with it off.
+  InputCheck first(config.formation, 1, config.controller.inputs);
+  ASSERT_EQ(first.check(input_for(1, team, &scan, 0.0), &diag), std::nullopt);
+  EXPECT_FALSE(GiveWay(config.controller.governor.give_way, config.formation, 1)
+                   .beside_earlier_follower(input_for(1, team, &scan, 0.0), first));
+  GiveWayOptions off = config.controller.governor.give_way;
+  off.enabled = false;
+  EXPECT_FALSE(GiveWay(off, config.formation, 2).beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+}
+
+TEST(MemoryFrame, ForgetsOnAChangeOfSourceAndOnAJumpFasterThanTheRobot) {
+  const MotionLimits limits;  // 0.7 m/s, 1.5 rad/s
+  MemoryFrame frame;
+  ControlInput input;
+  input.now_s = 0.0;
+  input.own.T_world_robot = Pose2{{5.0, 5.0}, 0.0};
+  EXPECT_TRUE(frame.update(input, limits).forget);  // first use: nothing to keep
+  input.now_s = 0.1;
+  input.own.T_world_robot = Pose2{{5.05, 5.0}, 0.0};
+  const MemoryFrame::Update world = frame.update(input, limits);
+  EXPECT_FALSE(world.forget);
+  EXPECT_FALSE(world.odometry);
+  EXPECT_EQ(world.T_memory_robot.translation_m, input.own.T_world_robot.translation_m);
+
+  input.now_s = 0.2;
+  input.T_odom_robot = Pose2{{0.0, 0.0}, 0.0};  // odometry arrives: another frame
+  const MemoryFrame::Update odometry = frame.update(input, limits);
+  EXPECT_TRUE(odometry.forget);
+  EXPECT_TRUE(odometry.odometry);
+  input.now_s = 0.3;
+  input.T_odom_robot = Pose2{{0.07 + 0.24, 0.0}, 0.0};  // within 0.7 m/s x 0.1 s + 0.25 m
+  EXPECT_FALSE(frame.update(input, limits).forget);
+  input.now_s = 0.4;
+  input.T_odom_robot = Pose2{{0.31 + 0.07 + 0.26, 0.0}, 0.0};  // beyond it: a reset
+  EXPECT_TRUE(frame.update(input, limits).forget);
+}
+
+// The robot model is the one footprint: a longer robot stops farther from a wall ahead, and
+// ND is given the same footprint by the loader.
+TEST(RobotModel, TheGovernorAndNdKeepTheConfigsFootprintClear) {
+  FormationConfig config = parse_formation_config(R"(
+formation:
+  robots: [leader, left, right]
+  leader: leader
+  shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
+  links: complete
+robot: {footprint: {length_m: 0.9, width_m: 0.6}}
+)", "long_robots.yaml");
+  EXPECT_EQ(config.robot.footprint.length_m, 0.9);
+  EXPECT_EQ(config.planner.nd.footprint.length_m, 0.9);
+  EXPECT_EQ(config.planner.nd.footprint.width_m, 0.6);
+
+  // A wall across the way 1.2 m ahead of the left follower's centre.
+  auto team = team_at_rest(config, Pose2{}, 0.0);
+  const Pose2& T_world_left = team[1]->T_world_robot;
+  const harness::SegmentWorld world({{T_world_left.transform_point({1.2, -1.0}), T_world_left.transform_point({1.2, 1.0})}});
+  const LaserScan scan = scan_of(world, T_world_left, 0.0);
+  for (const double length_m : {0.51, 0.9}) {
+    config.robot.footprint.length_m = length_m;
+    FormationController follower(config, 1);
+    ControlOutput out;
+    follower.step(input_for(1, team, &scan, 0.0), &out);
+    EXPECT_NEAR(out.diagnostics.free_distance_ahead_m, 1.2 - 0.5 * length_m, BrakingLimit::kArcStep_m) << length_m;
+  }
+}
+
+TEST(RobotCycle, TheLeaderAloneTakesAnAttractionSource) {
+  const FormationConfig config = triangle();
+  EXPECT_THROW(RobotCycle(config, 0, nullptr), std::invalid_argument);
+  EXPECT_THROW(RobotCycle(config, 1, std::make_unique<StraightLineAttraction>(config.attraction)),
+               std::invalid_argument);
+  EXPECT_NO_THROW(RobotCycle(config, 1, nullptr));
+}
+
+// The leader's planner is given no stale scan, asks to stop, and the leader brakes; with a
+// fresh one it plans, and the cycle shows the plan.
+TEST(RobotCycle, ALeadersStaleScanIsWithheldFromItsPlanner) {
+  const FormationConfig config = triangle();
+  auto planner = std::make_unique<PlannerReactor>(
+      testing::free_map(40, 20, 0.5, {-5.0, -5.0}).to_occupancy_grid(), config.planner);
+  RobotCycle leader(config, 0, std::move(planner));
+  leader.attraction()->set_goal({8.0, 0.0});
+  auto team = team_at_rest(config, Pose2{{2.0, 0.0}, 0.0}, 10.0);
+  const LaserScan stale = scan_of(harness::SegmentWorld({}), team[0]->T_world_robot,
+                                  10.0 - 2.0 * config.controller.inputs.scan_timeout_s);
+  ControlInput input = input_for(0, team, &stale, 10.0);
+  const ControlOutput& braked = leader.step(&input);
+  EXPECT_EQ(input.scan, nullptr);
+  EXPECT_EQ(leader.attraction_status(), AttractionStatus::kNoScan);
+  EXPECT_EQ(braked.diagnostics.safe_stop, SafeStopReason::kPlannerStop);
+
+  const LaserScan fresh = scan_of(harness::SegmentWorld({}), team[0]->T_world_robot, 10.0);
+  input = input_for(0, team, &fresh, 10.0);
+  const ControlOutput& driving = leader.step(&input);
+  EXPECT_EQ(leader.attraction_status(), AttractionStatus::kDriving);
+  EXPECT_EQ(driving.diagnostics.safe_stop, SafeStopReason::kNone);
+  ASSERT_TRUE(leader.plan().has_value());
+  EXPECT_TRUE(leader.plan()->valid);
+  ASSERT_NE(leader.plan()->path_world_m, nullptr);
+  EXPECT_NEAR((leader.plan()->path_world_m->back() - Eigen::Vector2d(8.0, 0.0)).norm(), 0.0, 0.5);
+  EXPECT_FALSE(RobotCycle(config, 1, nullptr).plan().has_value());
+}
+
+}  // namespace
+}  // namespace formation
