@@ -58,6 +58,8 @@ if(FORMATION_BUILD_TESTS)
                  integration/verify_recording_test.cpp
                  integration/faults_and_sweep_test.cpp)
   target_link_libraries(harness_run_test PRIVATE harness_run)
+  formation_test(suite_test integration/suite_test.cpp)
+  target_link_libraries(suite_test PRIVATE harness_suite)
   formation_test(observe_test unit/observe/observations_test.cpp)
   target_link_libraries(observe_test PRIVATE harness_observe)
   formation_test(paper_experiments_test integration/paper_experiments_test.cpp)

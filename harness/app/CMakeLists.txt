@@ -1,5 +1,5 @@
 add_executable(formation-harness formation_harness.cpp)
-target_link_libraries(formation-harness PRIVATE harness_observe)
+target_link_libraries(formation-harness PRIVATE harness_observe harness_suite)
 target_compile_definitions(formation-harness PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS formation-harness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/make-report DESTINATION ${CMAKE_INSTALL_DATADIR}/formation/scripts)

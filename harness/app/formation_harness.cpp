@@ -30,6 +30,7 @@
 #include "harness/run/verify_recording.h"
 #include "harness/scenario/load_scenario.h"
 #include "harness/scenario/quick_scenario.h"
+#include "harness/suite/suite.h"
 #include "harness/verify/octomap_export.h"
 
 namespace {
@@ -151,8 +152,8 @@ std::string fault_flags_text(const FaultFlags& f) {
   return out.str();
 }
 
-void draw_sweep_report(const std::string& dir) {
-  const std::string script = std::string(FORMATION_SOURCE_DIR) + "/scripts/make-sweep-report";
+void draw_sweep_report(const std::string& dir, const char* script_name = "make-sweep-report") {
+  const std::string script = std::string(FORMATION_SOURCE_DIR) + "/scripts/" + script_name;
   if (!std::filesystem::exists(script)) return;
   const std::string command = "/usr/bin/python3 '" + script + "' '" + dir + "' > /dev/null";
   if (std::system(command.c_str()) != 0) std::fprintf(stderr, "formation-harness: the sweep's plots were not drawn\n");
@@ -228,8 +229,8 @@ int main(int argc, char** argv) {
   CLI::Option* map_option = run->add_option("--map", map_path, "quick mode: a map_server YAML map");
   run->add_option("--start", start_text, "quick mode: the leader's start X,Y,THETA_DEG [m, m, deg]")->needs(map_option);
   run->add_option("--goal", goal_text, "quick mode: the goal X,Y [m]")->needs(map_option);
-  run->add_option("--formation", shape_name, "quick mode: triangle, line, wedge or column")
-      ->check(CLI::IsMember({"triangle", "line", "wedge", "column"}))
+  run->add_option("--formation", shape_name, "quick mode: triangle, line, wedge, column or diamond")
+      ->check(CLI::IsMember({"triangle", "line", "wedge", "column", "diamond"}))
       ->capture_default_str();
   run->add_option("--robots", robot_count, "quick mode: number of robots")->check(CLI::Range(2, 100))->capture_default_str();
   run->add_option("--spacing", spacing_m, "quick mode: spacing between robots [m]")
@@ -267,6 +268,18 @@ int main(int argc, char** argv) {
   sweep->add_flag("--force", sweep_force, "overwrite a summary already in --out");
   FaultFlags sweep_faults;
   add_fault_options(sweep, &sweep_faults);
+
+  CLI::App* suite = app.add_subcommand(
+      "suite", "run a generated suite of maps, formations, starts and goals, and summarise the outcomes");
+  std::size_t suite_cases = 0;
+  std::uint64_t suite_seed = 1;
+  std::string suite_out;
+  bool suite_force = false;
+  suite->add_option("--cases", suite_cases, "number of cases")->required()->check(CLI::Range(1, 100000));
+  suite->add_option("--seed", suite_seed, "the suite's seed: it draws every case")->capture_default_str();
+  suite->add_option("--jobs", jobs, "parallel cases (default: the number of cores)")->check(CLI::Range(1, 256));
+  suite->add_option("--out", suite_out, "directory for summary.json, summary.md, cases.csv and failed cases")->required();
+  suite->add_flag("--force", suite_force, "overwrite a summary already in --out");
 
   CLI::App* reproduce = app.add_subcommand(
       "reproduce", "run the paper's experiments, check their observations and write summary.md and summary.json");
@@ -359,6 +372,34 @@ int main(int argc, char** argv) {
     return holding == reports.size() ? 0 : 1;
   }
 
+  if (suite->parsed()) {
+    namespace fs = std::filesystem;
+    const fs::path out(suite_out);
+    if (!prepare_output_dir(out, {"summary.json"}, suite_force, "a summary")) return 2;
+    const bool terminal = ::isatty(STDERR_FILENO) != 0;
+    const harness::SuiteResult result = harness::run_suite(
+        suite_seed, suite_cases, jobs,
+        terminal ? std::function<void(std::size_t, std::size_t)>(
+                       [](std::size_t done, std::size_t count) { show_progress(static_cast<double>(done) / count); })
+                 : nullptr);
+    try {
+      harness::write_suite_outputs(result, out.string());
+    } catch (const std::exception& e) {
+      std::cerr << "formation-harness: " << e.what() << "\n";
+      return 2;
+    }
+    draw_sweep_report(out.string(), "make-suite-report");
+    std::vector<const harness::SuiteCaseResult*> all;
+    for (const harness::SuiteCaseResult& r : result.cases) all.push_back(&r);
+    const harness::SuiteCounts c = harness::count(all);
+    std::printf("suite %llu: %zu cases: %zu successes, %zu graceful stops, %zu timeouts, %zu collisions (%.1f %% success), "
+                "median efficiency %.2f, at most %.1f turn reversals per minute, in %.1f s\n",
+                static_cast<unsigned long long>(suite_seed), c.runs, c.successes, c.graceful_stops, c.timeouts,
+                c.collisions, 100.0 * c.success_rate, c.median_efficiency, c.max_turn_reversals_per_min,
+                result.wall_time_s);
+    return c.collisions == 0 ? 0 : 1;
+  }
+
   if (sweep->parsed()) {
     namespace fs = std::filesystem;
     harness::Scenario base;
@@ -400,7 +441,8 @@ int main(int argc, char** argv) {
       const std::map<std::string, harness::QuickShape> shapes{{"triangle", harness::QuickShape::kTriangle},
                                                               {"line", harness::QuickShape::kLine},
                                                               {"wedge", harness::QuickShape::kWedge},
-                                                              {"column", harness::QuickShape::kColumn}};
+                                                              {"column", harness::QuickShape::kColumn},
+                                                              {"diamond", harness::QuickShape::kDiamond}};
       scenario = harness::quick_scenario(map_path, {start[0], start[1], start[2]}, {goal[0], goal[1]},
                                          shapes.at(shape_name), robot_count, spacing_m);
     } else if (!scenario_path.empty()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "harness/run/motion_figures.h"
 #include "observation_checks.h"
 
 namespace harness {
@@ -17,27 +18,15 @@ bool is_still(const TrajectorySample& s) {
 }
 
 void add_turn_reversals(const CheckInput& in, double bound_per_min, std::vector<Observation>* out) {
-  // Reversals of turning direction: sign changes of the actual turn rate between
-  // consecutive records where it is outside the angular dead band (rates inside it are
-  // noise, not turning).
-  const double threshold = in.scenario.formation.robot.limits.deadband_angular_radps;
+  const std::vector<double> rates =
+      turn_reversals_per_minute(in.result, in.timeline.robots(), in.scenario.formation.robot.limits.deadband_angular_radps);
   const double minutes = in.result.sim_time_s / 60.0;
   double worst_rate = 0.0;
   std::size_t worst_robot = 0, total = 0;
-  for (formation::RobotIndex k = 0; k < in.timeline.robots(); ++k) {
-    std::size_t reversals = 0;
-    int last_sign = 0;
-    for (std::size_t c = 0; c < in.timeline.records(); ++c) {
-      const double w = in.timeline.at(c, k).actual.angular_radps;
-      if (std::abs(w) <= threshold) continue;
-      const int sign = w > 0.0 ? 1 : -1;
-      if (last_sign != 0 && sign != last_sign) ++reversals;
-      last_sign = sign;
-    }
-    total += reversals;
-    const double rate = minutes > 0.0 ? static_cast<double>(reversals) / minutes : 0.0;
-    if (rate > worst_rate) {
-      worst_rate = rate;
+  for (formation::RobotIndex k = 0; k < rates.size(); ++k) {
+    total += static_cast<std::size_t>(std::lround(rates[k] * minutes));
+    if (rates[k] > worst_rate) {
+      worst_rate = rates[k];
       worst_robot = k;
     }
   }

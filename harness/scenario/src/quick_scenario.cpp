@@ -21,6 +21,16 @@ std::vector<Eigen::Vector2d> offsets(QuickShape shape, int robots, double spacin
     switch (shape) {
       case QuickShape::kLine: o.emplace_back(0.0, side * pair * spacing); break;
       case QuickShape::kColumn: o.emplace_back(-k * spacing, 0.0); break;
+      case QuickShape::kDiamond: {
+        // Rows behind the leader of two, one, two, ...: (-s, +-s), (-2s, 0), (-3s, +-s), ...
+        const int row = (k + 2) / 3 * 2 - (k % 3 == 0 ? 0 : 1);  // 1, 1, 2, 3, 3, 4, ...
+        if (row % 2 == 0) {
+          o.emplace_back(-row * spacing, 0.0);
+        } else {
+          o.emplace_back(-row * spacing, (k % 3 == 1 ? 1.0 : -1.0) * spacing);
+        }
+        break;
+      }
       case QuickShape::kWedge: o.emplace_back(-pair * spacing, side * pair * spacing); break;
       case QuickShape::kTriangle: {
         // Row r (1, 2, ...) holds r + 1 robots, centred behind the leader.
@@ -37,7 +47,7 @@ std::vector<Eigen::Vector2d> offsets(QuickShape shape, int robots, double spacin
 
 }  // namespace
 
-formation::FormationConfig quick_formation(QuickShape shape, int robots, double spacing_m) {
+std::string quick_formation_yaml(QuickShape shape, int robots, double spacing_m) {
   std::ostringstream yaml;
   yaml.precision(17);
   yaml << "formation:\n  robots: [leader";
@@ -55,8 +65,12 @@ formation::FormationConfig quick_formation(QuickShape shape, int robots, double 
     if (k > 1) yaml << "    - {robots: [" << (k == 2 ? "follower1" : "follower" + std::to_string(k - 1)) << ", " << name
                     << "], kind: linear}\n";
   }
+  return yaml.str();
+}
+
+formation::FormationConfig quick_formation(QuickShape shape, int robots, double spacing_m) {
   // One validation path: the generated config is parsed like a file.
-  return formation::parse_formation_config(yaml.str(), "<quick mode formation>");
+  return formation::parse_formation_config(quick_formation_yaml(shape, robots, spacing_m), "<quick mode formation>");
 }
 
 Scenario quick_scenario(const std::string& map_yaml, const Eigen::Vector3d& start, const Eigen::Vector2d& goal,

@@ -1,5 +1,6 @@
 #include "formation/control/input_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace formation {
@@ -53,7 +54,9 @@ std::optional<SafeStopReason> InputCheck::check(const ControlInput& input, Contr
   if (!diag->stale_teammates.empty() && options_.stale_teammate_policy == StaleTeammatePolicy::kBrake) {
     return SafeStopReason::kTeammateStale;
   }
-  if (!any_linked_fresh) return SafeStopReason::kNoFreshLink;
+  // A robot with no links at all (a formation of one) has nothing to wait for.
+  const bool has_links = std::find(linked_.begin(), linked_.end(), true) != linked_.end();
+  if (has_links && !any_linked_fresh) return SafeStopReason::kNoFreshLink;
   endpoints_[self_] = LinkEndpoint{input.own.T_world_robot.translation_m, input.own.velocity_world_mps()};
 
   if (is_leader) {

@@ -50,9 +50,9 @@ const LaserScan* leader_scan_if_fresh(const LaserScan* scan, double now_s, const
 ///
 /// Safe behaviour (documented choice): the robot brakes when its own state or the clock is
 /// not finite; when a linked teammate is stale (policy kBrake) or no linked teammate is
-/// fresh (kDropLinks); as leader, when its attraction source reports a status that
-/// requires_stop(); as follower, without a scan younger than scan_timeout_s. With
-/// AngleReference::kLeaderHeading a follower's torsional links also need the leader's
+/// fresh (kDropLinks; a robot with no links at all, a formation of one, waits for none);
+/// as leader, when its attraction source reports a status that requires_stop(); as
+/// follower, without a scan younger than scan_timeout_s. With AngleReference::kLeaderHeading a follower's torsional links also need the leader's
 /// heading, so for such a follower a stale leader counts as a stale teammate even when the
 /// two are not linked. It resumes by itself once the data are fresh again.
 class InputCheck {
