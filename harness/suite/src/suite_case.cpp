@@ -23,6 +23,22 @@ constexpr std::uint64_t kSuiteComponent = 0x5157'0000'0000'0000ull;
 // The run's seed: distinct for every case of every suite seed.
 std::uint64_t run_seed(std::uint64_t suite_seed, std::size_t index) { return suite_seed * 100003ull + index + 1; }
 
+// Free ground beyond each robot's corners' circle at the start [m].
+constexpr double kStartRoom_m = 0.05;
+
+// Whether every cell within `radius_m` of `centre_world_m` is on the map and free.
+bool disc_is_free(const formation::OccupancyMap& map, const Eigen::Vector2d& centre_world_m, double radius_m) {
+  const double step = map.geometry.resolution_m;
+  for (double dx = -radius_m; dx <= radius_m; dx += step) {
+    for (double dy = -radius_m; dy <= radius_m; dy += step) {
+      if (dx * dx + dy * dy > radius_m * radius_m) continue;
+      const formation::CellIndex c = map.geometry.cell_of(centre_world_m + Eigen::Vector2d(dx, dy));
+      if (!map.geometry.contains(c) || map.at(c) != formation::CellOccupancy::kFree) return false;
+    }
+  }
+  return true;
+}
+
 double uniform(double low, double high, std::mt19937_64* g) { return std::uniform_real_distribution<double>(low, high)(*g); }
 
 // Rounded to the centimetre, as a user would write it.
@@ -90,6 +106,12 @@ SuiteCase draw_suite_case(std::uint64_t suite_seed, std::size_t index) {
         check_scenario_geometry(probe);
       } catch (const formation::ConfigError&) {
         return false;  // a robot of the formation in a wall, or off the map
+      }
+      // Room to turn on the spot: a forward laser has not seen what is behind a robot at
+      // the start, and the governor cannot keep a corner off a wall it never saw.
+      const double turn_radius_m = config.robot.footprint.circumradius_m() + kStartRoom_m;
+      for (const Eigen::Vector2d& offset : config.shape_offsets_leader_m) {
+        if (!disc_is_free(map, probe.T_world_leader_start.transform_point(offset), turn_radius_m)) return false;
       }
       return true;
     };

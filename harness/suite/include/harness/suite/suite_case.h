@@ -34,7 +34,8 @@ struct SuiteCase {
 const char* to_string(QuickShape shape);
 
 /// Draws case `index` of the suite of `suite_seed`: the same two numbers give the same case
-/// on every machine. Kinds of map, shapes (line, column, wedge, triangle, diamond), robot
+/// on every machine. Every robot starts with free ground 5 cm beyond its corners' circle,
+/// room to turn on the spot (its forward laser has not seen what is behind it). Kinds of map, shapes (line, column, wedge, triangle, diamond), robot
 /// counts (2 to 8) and spacings (0.8 to 2.5 m) are drawn uniformly; a draw whose formation
 /// does not fit at the start is drawn again from the same generator, the formation too
 /// after ten tries (so the suite under-represents formations wider than its maps allow).
