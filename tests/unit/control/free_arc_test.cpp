@@ -3,10 +3,12 @@
 #include "formation/control/free_arc.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "formation/common/angle.h"
+#include "formation/common/pose2.h"
 
 namespace formation {
 namespace {
@@ -107,6 +109,41 @@ TEST(FreeTurn, APointJustBeyondTheCornersCircleIsReachedWhenACornersBearingReach
   // Inside the circle the margin changes nothing: the footprint's own sweep decides.
   EXPECT_EQ(free_turn_angle_rad({{0.0, 0.33}}, 1.0, footprint, M_PI, step, margin_m),
             free_turn_angle_rad({{0.0, 0.33}}, 1.0, footprint, M_PI, step, 0.0));
+}
+
+// Against an independent sweep: the footprint placed at fine steps along the arc, every
+// point round the robot tested by the footprint's own covers(). On tight arcs the corner
+// outside the turn swings out beside and behind the centre, and reaches points there. The
+// steps may miss a contact that only grazes a corner, so the sweep that must be met is that
+// of the footprint 1 cm smaller all round; the full one bounds what is reached at all.
+TEST(FreeArc, MatchesABruteForceSweepForPointsAllRoundTheRobot) {
+  const Footprint footprint{0.51, 0.50}, inner{0.49, 0.48};
+  const double horizon_m = 1.5, fine_m = 0.0005;
+  const auto first_contact_m = [&](const Footprint& body, double k, const Eigen::Vector2d& p) {
+    for (double s_m = 0.0; s_m <= horizon_m; s_m += fine_m) {
+      const Pose2 T_start_robot{{std::sin(k * s_m) / k, (1.0 - std::cos(k * s_m)) / k}, k * s_m};
+      if (body.covers(T_start_robot.inverse_transform_point(p))) return s_m;
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  std::size_t behind_reached = 0;
+  for (const double k : {-4.0, -2.0, -0.7, 0.7, 2.0, 4.0}) {
+    for (double x = -0.8; x <= 0.8; x += 0.07) {
+      for (double y = -0.8; y <= 0.8; y += 0.07) {
+        const Eigen::Vector2d p(x, y);
+        if (footprint.covers(p)) continue;
+        const double full_m = first_contact_m(footprint, k, p), inner_m = first_contact_m(inner, k, p);
+        const double free_m = free_arc_length_m({p}, k, footprint, horizon_m, kStep_m);
+        if (std::isinf(full_m)) EXPECT_TRUE(std::isinf(free_m)) << k << " " << x << " " << y;
+        if (std::isfinite(inner_m)) {
+          EXPECT_LE(free_m, inner_m + 1e-9) << k << " " << x << " " << y;
+          behind_reached += x <= 0.0;
+        }
+        if (std::isfinite(free_m)) EXPECT_GT(free_m, full_m - kStep_m - fine_m) << k << " " << x << " " << y;
+      }
+    }
+  }
+  EXPECT_GT(behind_reached, 10u);  // the tight arcs' outer corners do reach them
 }
 
 TEST(FreeArc, APointUnderTheFootprintLeavesNoRoom) {

@@ -35,11 +35,20 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
     }
     return free_m <= horizon_m ? free_m : kInfinity;
   }
-  // Each point ahead is tested from the first step on; a point is reached at most once.
+  // On an arc every point of the footprint turns about the centre of rotation (0, 1/k): a
+  // point nearer to it than the footprint's nearest point, or farther than its farthest
+  // corner, is never covered, and needs no steps.
+  const Eigen::Vector2d centre(0.0, 1.0 / curvature_per_m);
+  const double far_m = std::hypot(half_length_m, std::abs(centre.y()) + half_width_m);
+  const double near_m = std::max(0.0, std::abs(centre.y()) - half_width_m);
+  // Each point is tested from the first step on; a point is reached at most once.
   const int steps = static_cast<int>(std::ceil(horizon_m / step_m));
   double free_m = kInfinity;
   for (const Eigen::Vector2d& p : points_robot_m) {
-    if (p.x() <= 0.0) continue;
+    const double from_centre_m = (p - centre).norm();
+    if (from_centre_m > far_m || from_centre_m < near_m) continue;
+    // A point under the footprint behind its centre is one the body drives off.
+    if (p.x() <= 0.0 && footprint.covers(p)) continue;
     for (int i = 0; i <= steps; ++i) {
       const double s_m = std::min(horizon_m, i * step_m);
       if ((i - 1) * step_m >= free_m) break;  // cannot be reached sooner than one found before

@@ -13,9 +13,10 @@ namespace formation {
 /// `curvature_per_m` (1/m, positive turning left; 0: straight ahead) before its footprint
 /// first covers one of `points_robot_m` (robot frame at the start of the arc, m) [m].
 ///
-/// Only points ahead of the robot's centre (x > 0) count: a laser that looks forward sees
-/// nothing else, and a point beside or behind the centre that the body moves away from is
-/// not in its way. The arc is followed in steps of at most `step_m` (> 0) up to
+/// Every point counts, beside and behind the centre too: on a tight arc the corner outside
+/// the turn swings out sideways and back, into remembered returns and teammates' zones a
+/// forward laser does not see (only a point already under the footprint behind its centre,
+/// which the body drives off, is left out). The arc is followed in steps of at most `step_m` (> 0) up to
 /// `horizon_m` (>= 0); the answer is the last step before contact (0 when a point is
 /// already under the footprint), so it errs short by less than one step, and it is
 /// +infinity when no point is reached within the horizon. Straight ahead the answer is
