@@ -64,29 +64,48 @@ TEST(RecentReturns, ForgetsWhatIsOlderThanItsMemoryOrFartherThanItsRadius) {
   const Pose2 T_world_robot{{0.0, 0.0}, M_PI};  // facing away: every remembered return is unseen
   const LaserScan scan = forward_scan(3.0);
   memory.record({{0.3, 0.0}, {1.4, 0.0}}, Pose2{}, 0.0, 0.0);
-  EXPECT_EQ(unseen(memory, scan, T_world_robot, 3.0).size(), 2u);  // exactly memory_s old
-  EXPECT_TRUE(unseen(memory, scan, T_world_robot, 3.01).empty());
+  // The memory's clock runs while the robot moves: 0.2 m/s back and forth across 2 cm.
+  double now_s = 0.0;
+  const auto move_for = [&](double seconds) {
+    for (const double end_s = now_s + seconds - 1e-9; now_s < end_s;) {
+      now_s += 0.1;
+      const double y_m = std::lround(now_s * 10.0) % 2 == 1 ? 0.02 : 0.0;
+      memory.record({}, Pose2{{0.0, y_m}, 0.0}, now_s, now_s);
+    }
+  };
+  move_for(2.9);
+  EXPECT_EQ(unseen(memory, scan, T_world_robot, now_s).size(), 2u);  // younger than memory_s
+  move_for(0.2);
+  EXPECT_TRUE(unseen(memory, scan, T_world_robot, now_s).empty());
   // 0.2 m on (along world -x), the far return is 1.6 m away: beyond the radius.
+  RecentReturns near(3.0, 1.5);
+  near.record({{0.3, 0.0}, {1.4, 0.0}}, Pose2{}, 0.0, 0.0);
   const Pose2 T_world_moved{{-0.2, 0.0}, M_PI};
-  EXPECT_EQ(unseen(memory, scan, T_world_moved, 1.0).size(), 1u);
-  memory.record({}, T_world_moved, 1.0, 1.0);
-  EXPECT_EQ(memory.size(), 1u);  // and it is forgotten at the next record
-  memory.record({}, T_world_moved, 3.5, 3.5);
-  EXPECT_EQ(memory.size(), 0u);
+  EXPECT_EQ(unseen(near, scan, T_world_moved, 1.0).size(), 1u);
+  near.record({}, T_world_moved, 1.0, 1.0);
+  EXPECT_EQ(near.size(), 1u);  // and it is forgotten at the next record
 }
 
-// A wall seen scan after scan by a robot standing still is remembered once per 2 cm cell,
-// and with the newest scan's stamp.
+// A robot that stands, or turns on the spot, keeps what it saw however long it waits: the
+// memory's clock does not run (a follower waiting at a funnel forgot the wall behind it
+// after 3 s and turned into it).
+TEST(RecentReturns, AStandingRobotForgetsNothing) {
+  RecentReturns memory(3.0, 1.5);
+  memory.record({{-0.4, 0.3}}, Pose2{}, 0.0, 0.0);
+  for (int k = 1; k <= 600; ++k) memory.record({}, Pose2{{0.0, 0.0}, 0.01 * k}, 0.1 * k, 0.1 * k);  // turning, 60 s
+  EXPECT_EQ(memory.size(), 1u);
+  EXPECT_EQ(unseen(memory, forward_scan(60.0), Pose2{{0.0, 0.0}, 0.0}, 60.0).size(), 1u);
+}
+
+// A wall seen scan after scan by a robot standing still is remembered once per 2 cm cell.
 TEST(RecentReturns, KeepsOneReturnPerCellTheNewest) {
   RecentReturns memory(3.0, 1.5);
   std::vector<Eigen::Vector2d> wall;
   for (int i = 0; i <= 50; ++i) wall.push_back({0.5, -0.5 + 0.02 * i + 0.01});  // one per cell
   for (int k = 0; k < 20; ++k) memory.record(wall, Pose2{}, 0.1 * k, 0.1 * k);
   EXPECT_EQ(memory.size(), wall.size());
-  // The last record was at 1.9 s: still remembered at 4.85 s, no longer at 4.95 s.
   const Pose2 facing_away{{0.0, 0.0}, M_PI};
-  EXPECT_EQ(unseen(memory, forward_scan(4.85), facing_away, 4.85).size(), wall.size());
-  EXPECT_TRUE(unseen(memory, forward_scan(4.95), facing_away, 4.95).empty());
+  EXPECT_EQ(unseen(memory, forward_scan(4.95), facing_away, 4.95).size(), wall.size());
   // Two returns in one cell: the later in beam order is kept.
   RecentReturns one_cell(3.0, 1.5);
   one_cell.record({{0.501, 0.001}, {0.519, 0.019}}, Pose2{}, 0.0, 0.0);

@@ -13,6 +13,9 @@ namespace {
 // it meets the wall: at the corners' 0.36 m radius 2.2 degrees of turn, inside the turn
 // check's 3-degree margin. And a robot standing still keeps a wall once, not once a scan.
 constexpr double kCell_m = 0.02;
+// The memory's clock runs while the robot's centre moves faster than this [m/s]: below any
+// speed a robot drives at, above the odometry's creep.
+constexpr double kMovingSpeed_mps = 0.02;
 
 // Whether a valid reading of `scan` lies along the bearing of `p_robot_m` (robot frame).
 bool covered_by(const LaserScan& scan, const Eigen::Vector2d& p_robot_m) {
@@ -32,7 +35,7 @@ RecentReturns::RecentReturns(double memory_s, double radius_m) : memory_s_(memor
 void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_robot, double now_s,
                                   std::vector<Eigen::Vector2d>* points_robot_m) const {
   for (const Entry& entry : entries_) {
-    if (now_s - entry.stamp_s > memory_s_) continue;
+    if (clock_s_ - entry.clock_s > memory_s_) continue;
     const Eigen::Vector2d p_robot = T_memory_robot.inverse_transform_point(entry.point_memory_m);
     if (p_robot.norm() > radius_m_ || covered_by(scan, p_robot)) continue;
     points_robot_m->push_back(p_robot);
@@ -42,11 +45,18 @@ void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_r
 void RecentReturns::clear() {
   entries_.clear();
   any_recorded_ = false;
+  last_update_.reset();
 }
 
 void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, const Pose2& T_memory_robot,
                            double scan_stamp_s, double now_s) {
   if (!(memory_s_ > 0.0)) return;
+  // The clock advances by the time since the last call when the robot moved in it.
+  if (last_update_) {
+    const double elapsed_s = std::max(0.0, now_s - last_update_->first);
+    if ((T_memory_robot.translation_m - last_update_->second).norm() > kMovingSpeed_mps * elapsed_s) clock_s_ += elapsed_s;
+  }
+  last_update_ = std::make_pair(now_s, Eigen::Vector2d(T_memory_robot.translation_m));
   incoming_.clear();
   if (!any_recorded_ || scan_stamp_s > last_stamp_s_) {
     any_recorded_ = true;
@@ -58,7 +68,7 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
       if (!(cell.cwiseAbs().maxCoeff() < 2e9)) continue;
       const std::uint64_t key = (std::uint64_t{static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.x()))} << 32) |
                                 static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.y()));
-      incoming_.push_back(Entry{key, p_memory, scan_stamp_s});
+      incoming_.push_back(Entry{key, p_memory, clock_s_});
     }
     // One per cell: of this scan's returns in a cell the last in beam order.
     std::stable_sort(incoming_.begin(), incoming_.end(), [](const Entry& a, const Entry& b) { return a.cell < b.cell; });
@@ -70,7 +80,7 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
   // Merge with what is remembered, this scan's return winning a shared cell, and forget
   // what is too old or too far.
   const auto keep = [&](const Entry& entry) {
-    return now_s - entry.stamp_s <= memory_s_ && (entry.point_memory_m - T_memory_robot.translation_m).norm() <= radius_m_;
+    return clock_s_ - entry.clock_s <= memory_s_ && (entry.point_memory_m - T_memory_robot.translation_m).norm() <= radius_m_;
   };
   merged_.clear();
   std::size_t i = 0, j = 0;

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,7 +20,10 @@ namespace formation {
 /// Returns are kept in the memory's frame, a fixed frame the caller places the robot in
 /// (the controller's: the robot's odometry frame when it has one, else the world frame of
 /// its localisation), one per cell of a 2 cm grid of that frame (the newest), for
-/// `memory_s` seconds and while within `radius_m` of the robot's centre. Relative to the
+/// `memory_s` seconds of the robot's motion and while within `radius_m` of the robot's
+/// centre. The memory's clock runs only while the robot's centre moves: a robot standing
+/// or turning on the spot keeps the walls round it however long it waits (one waiting at a
+/// funnel for more than 3 s forgot the wall behind it and turned into it). Relative to the
 /// robot the returns are as good as the frame's pose of the robot is over that time:
 /// odometry's is smooth from cycle to cycle, a localisation's jitters by its noise.
 /// Deterministic: the same calls give the same points in the same order.
@@ -53,13 +58,17 @@ class RecentReturns {
   struct Entry {
     std::uint64_t cell;  // the cell's two 32-bit indices
     Eigen::Vector2d point_memory_m;
-    double stamp_s;
+    double clock_s;  // the memory's clock when it was recorded
   };
 
   double memory_s_;
   double radius_m_;
   bool any_recorded_ = false;
   double last_stamp_s_ = 0.0;
+  // The memory's clock [s], running only while the robot moves, and the time and position
+  // of the last record().
+  double clock_s_ = 0.0;
+  std::optional<std::pair<double, Eigen::Vector2d>> last_update_;
   std::vector<Entry> entries_;  // sorted by cell, one per cell
   std::vector<Entry> incoming_;  // record()'s storage, reused: the new scan's returns
   std::vector<Entry> merged_;    // and the merge of those with entries_
