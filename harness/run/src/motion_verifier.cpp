@@ -86,7 +86,10 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
         result->min_clearance_robot = names_[k];
       }
     }
-    if (hit) record_contact("robot '" + names_[k] + "' touched a wall or person at t = " + std::to_string(time_s) + " s", result);
+    if (hit) {
+      const char* what = nearest_person <= 0.0 ? "a person" : "a wall";
+      record_contact("robot '" + names_[k] + "' touched " + what + " at t = " + std::to_string(time_s) + " s", result);
+    }
   }
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
