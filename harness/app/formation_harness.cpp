@@ -392,11 +392,11 @@ int main(int argc, char** argv) {
     std::vector<const harness::SuiteCaseResult*> all;
     for (const harness::SuiteCaseResult& r : result.cases) all.push_back(&r);
     const harness::SuiteCounts c = harness::count(all);
-    std::printf("suite %llu: %zu cases: %zu successes, %zu graceful stops, %zu timeouts, %zu collisions (%.1f %% success), "
-                "median efficiency %.2f, at most %.1f turn reversals per minute, in %.1f s\n",
+    std::printf("suite %llu: %zu cases: %zu successes, %zu graceful stops, %zu timeouts, %zu collisions (%zu with "
+                "people; %.1f %% success), median efficiency %.2f, at most %.1f turn reversals per minute, in %.1f s\n",
                 static_cast<unsigned long long>(suite_seed), c.runs, c.successes, c.graceful_stops, c.timeouts,
-                c.collisions, 100.0 * c.success_rate, c.median_efficiency, c.max_turn_reversals_per_min,
-                result.wall_time_s);
+                c.collisions, c.person_contacts, 100.0 * c.success_rate, c.median_efficiency,
+                c.max_turn_reversals_per_min, result.wall_time_s);
     return c.collisions == 0 ? 0 : 1;
   }
 

@@ -74,6 +74,7 @@ nlohmann::ordered_json counts_json(const SuiteCounts& c) {
   return {{"runs", c.runs},
           {"successes", c.successes},
           {"collisions", c.collisions},
+          {"person_contacts", c.person_contacts},
           {"graceful_stops", c.graceful_stops},
           {"timeouts", c.timeouts},
           {"success_rate", c.success_rate},
@@ -106,7 +107,10 @@ SuiteCounts count(const std::vector<const SuiteCaseResult*>& cases) {
     ++c.runs;
     switch (r->outcome) {
       case RunOutcome::kSuccess: ++c.successes; break;
-      case RunOutcome::kCollision: ++c.collisions; break;
+      case RunOutcome::kCollision:
+        ++c.collisions;
+        c.person_contacts += r->detail.find("touched a person") != std::string::npos;
+        break;
       case RunOutcome::kGracefulStop: ++c.graceful_stops; break;
       case RunOutcome::kTimeout: ++c.timeouts; break;
     }
@@ -204,9 +208,9 @@ void write_suite_outputs(const SuiteResult& result, const std::string& dir) {
   std::ofstream md(fs::path(dir) / "summary.md");
   const auto row = [&](const std::string& name, const SuiteCounts& c) {
     char line[256];
-    std::snprintf(line, sizeof line, "| %s | %zu | %zu | %zu | %zu | %zu | %.1f %% | %.2f | %.1f |\n", name.c_str(), c.runs,
-                  c.successes, c.collisions, c.graceful_stops, c.timeouts, 100.0 * c.success_rate, c.median_efficiency,
-                  c.max_turn_reversals_per_min);
+    std::snprintf(line, sizeof line, "| %s | %zu | %zu | %zu (%zu people) | %zu | %zu | %.1f %% | %.2f | %.1f |\n",
+                  name.c_str(), c.runs, c.successes, c.collisions, c.person_contacts, c.graceful_stops, c.timeouts,
+                  100.0 * c.success_rate, c.median_efficiency, c.max_turn_reversals_per_min);
     md << line;
   };
   const char* header =

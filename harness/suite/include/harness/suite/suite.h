@@ -40,6 +40,9 @@ struct SuiteCaseResult {
 /// Counts of a group of cases (the whole suite, one shape, one robot count).
 struct SuiteCounts {
   std::size_t runs = 0, successes = 0, collisions = 0, graceful_stops = 0, timeouts = 0;
+  /// Of the collisions, those in which the contact was with a person (scripted people walk
+  /// their paths whatever is in the way).
+  std::size_t person_contacts = 0;
   double success_rate = 0.0;
   /// Median of the cases' efficiencies that have one (-1 when none has).
   double median_efficiency = -1.0;
@@ -62,8 +65,8 @@ SuiteCounts count(const std::vector<const SuiteCaseResult*>& cases);
 SuiteResult run_suite(std::uint64_t seed, std::size_t count, unsigned jobs,
                       const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// Writes summary.json (runs, successes, collisions, graceful_stops, timeouts,
-/// success_rate, median_efficiency, and rows by shape, by robot count and by map kind),
+/// Writes summary.json (runs, successes, collisions, person_contacts, graceful_stops,
+/// timeouts, success_rate, median_efficiency, and rows by shape, by robot count and by map kind),
 /// summary.md, cases.csv, and for every failed case its files under cases/INDEX/
 /// (write_suite_case) with its replay command. Throws std::runtime_error when a file
 /// cannot be written.

@@ -27,9 +27,9 @@ struct BrakingLimitOptions {
   /// stop_margin_m and k sqrt(s_own^2 + s_teammate^2), from the states' position_sigma_m
   /// (0 where a localiser reports none, as through Player's position2d).
   double teammate_position_sigmas = 3.0;
-  /// How long the laser's returns are remembered [s], >= 0 (0: not at all). Remembered
-  /// returns that no valid reading of the current scan covers, beside and behind a forward
-  /// laser's view, count as returns (RecentReturns).
+  /// How long the laser's returns are remembered [s of the robot's motion], >= 0 (0: not
+  /// at all). Remembered returns that no valid reading of the current scan covers, beside
+  /// and behind a forward laser's view, count as returns (RecentReturns).
   double return_memory_s = 3.0;
 };
 
