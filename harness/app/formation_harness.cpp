@@ -236,6 +236,11 @@ int main(int argc, char** argv) {
   run->add_option("--spacing", spacing_m, "quick mode: spacing between robots [m]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  double duration_s = -1.0;
+  run->add_option("--duration", duration_s,
+                  "simulated time, replacing the scenario's [s]; quick mode's default: twice the leader's first "
+                  "E* path at 0.3 m/s, at least 60 s")
+      ->check(CLI::PositiveNumber);
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);
   run->add_flag("--force", force, "overwrite results already in --out");
@@ -461,6 +466,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
+  if (duration_s > 0.0) scenario.duration_s = duration_s;
+  if (!map_path.empty()) std::printf("%s: a budget of %.0f s\n", scenario.name.c_str(), scenario.duration_s);
   if (physics_step_ms > 0.0) scenario.physics_step_s = physics_step_ms / 1000.0;
   if (control_period_ms > 0.0) scenario.control_period_s = control_period_ms / 1000.0;
   if (scenario.control_period_s < scenario.physics_step_s - 1e-12) {

@@ -9,6 +9,7 @@
 #include "formation/config/load_formation_config.h"
 #include "formation/maps/load_map.h"
 #include "harness/scenario/load_scenario.h"
+#include "harness/scenario/time_budget.h"
 
 namespace harness {
 namespace {
@@ -84,6 +85,9 @@ Scenario quick_scenario(const std::string& map_yaml, const Eigen::Vector3d& star
   s.T_world_leader_start = formation::Pose2{{start.x(), start.y()}, formation::deg_to_rad(start.z())};
   s.goal_world_m = goal;
   check_scenario_geometry(s);
+  // The budget follows the map: the leader's own first plan, at a formation's pace.
+  s.duration_s = std::ceil(time_budget(s.leader_map, s.formation.planner, s.T_world_leader_start.translation_m,
+                                       s.goal_world_m).duration_s);
   return s;
 }
 

@@ -2,6 +2,10 @@
 // scenarios are validated against the map like scenario files.
 #include "harness/scenario/quick_scenario.h"
 
+#include <cmath>
+
+#include "harness/scenario/time_budget.h"
+
 #include <gtest/gtest.h>
 
 namespace harness {
@@ -16,6 +20,8 @@ TEST(QuickFormation, ShapesAreWhereTheDocumentationPutsThem) {
   EXPECT_EQ(shape(QuickShape::kWedge, 5), (std::vector<V>{{0, 0}, {-2, 2}, {-2, -2}, {-4, 4}, {-4, -4}}));
   // Triangle: rows of 2, 3, ... behind the leader, centred.
   EXPECT_EQ(shape(QuickShape::kTriangle, 6), (std::vector<V>{{0, 0}, {-2, 1}, {-2, -1}, {-4, 2}, {-4, 0}, {-4, -2}}));
+  // Diamond: rows of two, one, two, ...; four robots make a diamond.
+  EXPECT_EQ(shape(QuickShape::kDiamond, 6), (std::vector<V>{{0, 0}, {-2, 2}, {-2, -2}, {-4, 0}, {-6, 2}, {-6, -2}}));
 }
 
 TEST(QuickFormation, LinksJoinEveryFollowerToTheLeaderAndItsPredecessor) {
@@ -38,6 +44,20 @@ TEST(QuickScenario, IsCheckedAgainstTheMap) {
   EXPECT_EQ(s.goal_world_m, V(25.0, 0.0));
   EXPECT_THROW(quick_scenario(map, {0.0, 1.9, 0.0}, {25.0, 0.0}, QuickShape::kWedge, 3, 1.2), formation::ConfigError);
   EXPECT_THROW(quick_scenario(map, {0.0, 0.0, 0.0}, {12.0, 1.5}, QuickShape::kWedge, 3, 1.2), formation::ConfigError);
+}
+
+// The budget follows the map: twice the leader's first E* path at 0.3 m/s, at least 60 s.
+// Down the 25 m corridor the path is the corridor's length, give or take its cells.
+TEST(QuickScenario, ItsBudgetComesFromTheLeadersFirstPlan) {
+  const std::string map = std::string(FORMATION_SOURCE_DIR) + "/maps/demo/narrowing_corridor.yaml";
+  const Scenario far = quick_scenario(map, {0.0, 0.0, 0.0}, {25.0, 0.0}, QuickShape::kWedge, 3, 1.2);
+  const TimeBudget budget = time_budget(far.leader_map, far.formation.planner, {0.0, 0.0}, {25.0, 0.0});
+  ASSERT_TRUE(budget.path_length_m.has_value());
+  EXPECT_NEAR(*budget.path_length_m, 25.0, 1.0);
+  EXPECT_NEAR(budget.duration_s, 2.0 * *budget.path_length_m / 0.3, 1e-9);
+  EXPECT_EQ(far.duration_s, std::ceil(budget.duration_s));
+  const Scenario near = quick_scenario(map, {0.0, 0.0, 0.0}, {5.0, 0.0}, QuickShape::kWedge, 3, 1.2);
+  EXPECT_EQ(near.duration_s, 60.0);  // the floor
 }
 
 }  // namespace

@@ -28,7 +28,8 @@ std::string quick_formation_yaml(QuickShape shape, int robots, double spacing_m)
 
 /// A scenario for `map_yaml` (map_server form) with the quick formation, default models,
 /// the leader at `start` (x [m], y [m], heading [deg]) and a `goal` [m]; validated like a
-/// scenario file (start and goal checked against the map).
+/// scenario file (start and goal checked against the map). Its duration is time_budget()'s,
+/// from the leader's first E* path.
 Scenario quick_scenario(const std::string& map_yaml, const Eigen::Vector3d& start_x_y_heading_deg,
                         const Eigen::Vector2d& goal_world_m, QuickShape shape, int robots, double spacing_m);
 
