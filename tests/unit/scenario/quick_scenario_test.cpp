@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "harness/scenario/time_budget.h"
-
 #include <gtest/gtest.h>
+
+#include "harness/scenario/time_budget.h"
 
 namespace harness {
 namespace {
