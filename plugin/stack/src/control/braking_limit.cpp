@@ -157,21 +157,14 @@ SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& input
   }
   diag->free_distance_ahead_m = free_distance_ahead_m(obstacles_, {state_per_m, curvature_of(next, limits)}, footprint);
   caps.max_forward_mps = speed_within(diag->free_distance_ahead_m);
-  // A cap that slows the robot while its turn rate stays tightens its arc. Where the tighter
-  // arc is shorter, the robot brakes along the arc it was checked on: its yaw rate is held
-  // to that arc's curvature at the capped speed. (Slowing on and turning ever tighter, a
-  // robot's free distance shrank faster than it could brake, and it spiralled into what it
-  // was braking for.)
+  // A cap that slows the robot while its turn rate stays tightens its arc: that arc is
+  // followed as well. Straight ahead and the other two arcs are counted already.
   if (caps.max_forward_mps < next.linear_mps) {
-    const double next_per_m = curvature_of(next, limits);
     const double slowed_per_m = curvature_of(motion.preview(force_robot_N, dt_s, caps).state, limits);
-    if (slowed_per_m != 0.0 && slowed_per_m != next_per_m && free_along(slowed_per_m) < free_along(next_per_m)) {
-      const double held_radps = std::abs(next_per_m) * caps.max_forward_mps;
-      if (slowed_per_m < 0.0) {
-        caps.max_right_radps = std::min(caps.max_right_radps, held_radps);
-      } else {
-        caps.max_left_radps = std::min(caps.max_left_radps, held_radps);
-      }
+    if (slowed_per_m != 0.0 && slowed_per_m != curvature_of(next, limits) &&
+        slowed_per_m != curvature_of(motion.state(), limits)) {
+      diag->free_distance_ahead_m = std::min(diag->free_distance_ahead_m, free_along(slowed_per_m));
+      caps.max_forward_mps = speed_within(diag->free_distance_ahead_m);
     }
   }
   return caps;
