@@ -110,7 +110,8 @@ TEST(GiveWay, BesideIsJudgedAlongTheLeadersHeadingWhenTheLeaderIsFresh) {
   team[2]->T_world_robot = Pose2{{-1.2, -0.5}, M_PI / 2.0};
   team[1]->T_world_robot = Pose2{{-1.2, 0.5}, 0.0};
   const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
-  const GiveWay give_way(config.controller.governor.give_way, config.formation, 2);
+  const GiveWay give_way(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
+                        config.robot.footprint);
   ControlDiagnostics diag;
 
   InputCheck inputs(config.formation, 2, config.controller.inputs);
@@ -127,11 +128,41 @@ TEST(GiveWay, BesideIsJudgedAlongTheLeadersHeadingWhenTheLeaderIsFresh) {
   // Follower 1 never gives way to follower 2, listed after it; nor does anyone with it off.
   InputCheck first(config.formation, 1, config.controller.inputs);
   ASSERT_EQ(first.check(input_for(1, team, &scan, 0.0), &diag), std::nullopt);
-  EXPECT_FALSE(GiveWay(config.controller.governor.give_way, config.formation, 1)
+  EXPECT_FALSE(GiveWay(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 1, config.robot.footprint)
                    .beside_earlier_follower(input_for(1, team, &scan, 0.0), first));
   GiveWayOptions off = config.controller.governor.give_way;
   off.enabled = false;
-  EXPECT_FALSE(GiveWay(off, config.formation, 2).beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+  EXPECT_FALSE(GiveWay(off, config.formation, config.shape_offsets_leader_m, 2, config.robot.footprint).beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+}
+
+// A compact line: followers 1.0 m apart at rest do not give way to each other (they would
+// crawl from the start); squeezed to less than their rest distance less half a width, they
+// do. The triangle's followers, 1.8 m apart, keep the whole 1.5 m.
+TEST(GiveWay, TheBoxFollowsThePairsRestDistance) {
+  const FormationConfig line = parse_formation_config(R"(
+formation:
+  robots: [leader, a, b]
+  leader: leader
+  shape: {leader: [0.0, 0.0], a: [0.0, 1.0], b: [0.0, 2.0]}
+  links: [{robots: [leader, a]}, {robots: [leader, b]}, {robots: [a, b], kind: linear}]
+)", "line.yaml");
+  const GiveWay give_way(line.controller.governor.give_way, line.formation, line.shape_offsets_leader_m, 2,
+                         line.robot.footprint);
+  EXPECT_DOUBLE_EQ(give_way.side_of(1), 1.0 - 0.25);
+  auto team = team_at_rest(line, Pose2{}, 0.0);
+  const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
+  InputCheck inputs(line.formation, 2, line.controller.inputs);
+  ControlDiagnostics diag;
+  ASSERT_EQ(inputs.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
+  EXPECT_FALSE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));  // at rest
+  team[2]->T_world_robot.translation_m.y() = 1.7;  // squeezed to 0.7 m
+  EXPECT_TRUE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+
+  const FormationConfig config = triangle();
+  EXPECT_DOUBLE_EQ(GiveWay(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
+                           config.robot.footprint)
+                       .side_of(1),
+                   1.5);
 }
 
 TEST(MemoryFrame, ForgetsOnAChangeOfSourceAndOnAJumpFasterThanTheRobot) {

@@ -28,7 +28,8 @@ FormationController::FormationController(const ControlCycleConfig& config, Robot
       inputs_(config.formation, self, config.controller.inputs),
       structure_(config.formation, config.gains, self),
       environment_(config.scan, config.environment),
-      governor_(config.controller.governor, config.formation, self, config.robot, config.controller.control_period_s),
+      governor_(config.controller.governor, config.formation, config.shape_offsets_leader_m, self, config.robot,
+                config.controller.control_period_s),
       motion_(config.robot.dynamics, generator_limits(config)) {}
 
 double FormationController::advance_clock(double now_s) {

@@ -15,13 +15,14 @@ constexpr double kTrackSpacing_rad = 2.0 * M_PI / 180.0;
 
 }  // namespace
 
-SafetyGovernor::SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec, RobotIndex self,
+SafetyGovernor::SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec,
+                               const std::vector<Eigen::Vector2d>& shape_offsets_leader_m, RobotIndex self,
                                const RobotModel& robot, double control_period_s)
     : options_(options),
       robot_(robot),
       control_period_s_(control_period_s),
       braking_limit_(options.braking_limit, robot, control_period_s),
-      give_way_(options.give_way, spec, self),
+      give_way_(options.give_way, spec, shape_offsets_leader_m, self, robot.footprint),
       stall_relief_(options.stall_relief),
       own_track_(kTrackCapacity, kTrackSpacing_m, kTrackSpacing_rad) {}
 

@@ -14,9 +14,6 @@ namespace formation {
 /// Everything the formation stack is configured with, as typed and validated values.
 /// Built in one place, load_formation_config(); every default is the struct's own.
 struct FormationConfig : ControlCycleConfig {
-  /// The rest shape as robot offsets in the leader's frame [m], when the config gave one
-  /// (empty otherwise): harnesses place robots with it, reports draw it.
-  std::vector<Eigen::Vector2d> shape_offsets_leader_m;
   StraightLineAttractionOptions attraction;
   /// The leader's planner-reactor (section III-B).
   PlannerReactorOptions planner;

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "formation/control/controller_options.h"
 #include "formation/environment/environment_force.h"
 #include "formation/environment/scan_pipeline.h"
@@ -14,6 +18,10 @@ namespace formation {
 /// harness need; the control layer depends on nothing above it.
 struct ControlCycleConfig {
   FormationSpec formation;
+  /// The rest shape as robot offsets in the leader's frame [m], when the config gave one
+  /// (empty otherwise): GiveWay sizes its box by it, harnesses place robots with it,
+  /// reports draw it.
+  std::vector<Eigen::Vector2d> shape_offsets_leader_m;
   RobotModel robot;
   StructureGains gains;              ///< StructureStage
   ScanPipelineOptions scan;          ///< EnvironmentStage

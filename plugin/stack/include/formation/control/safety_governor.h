@@ -27,8 +27,9 @@ struct SafetyGovernorOptions {
 ///   as far as the braking limit's points behind it allow.
 class SafetyGovernor {
  public:
-  SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec, RobotIndex self,
-                 const RobotModel& robot, double control_period_s);
+  SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec,
+                 const std::vector<Eigen::Vector2d>& shape_offsets_leader_m, RobotIndex self, const RobotModel& robot,
+                 double control_period_s);
 
   /// Followers, before the environment force: records the own track, decides giving way
   /// and stall relief for this cycle (diag->giving_way, diag->stall_relief).
