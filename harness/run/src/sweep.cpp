@@ -1,16 +1,14 @@
 #include "harness/run/sweep.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "harness/run/experiment_runner.h"
+#include "harness/run/parallel_runs.h"
 
 namespace harness {
 
@@ -19,30 +17,22 @@ SweepResult run_sweep(const Scenario& scenario, std::uint64_t first_seed, std::s
   const auto start = std::chrono::steady_clock::now();
   SweepResult result;
   result.runs.resize(count);
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex progress_mutex;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
-      Scenario variant = scenario;
-      variant.seed = first_seed + i;
-      const RunResult run = run_scenario(variant);
-      SweepRun& r = result.runs[i];
-      r.seed = variant.seed;
-      r.outcome = run.outcome;
-      r.detail = run.outcome == RunOutcome::kCollision ? run.collision_description : formation::to_string(run.leader_status);
-      r.min_clearance_m = run.min_clearance_m;
-      r.time_to_goal_s = run.goal_reached ? run.time_to_goal_s : -1.0;
-      r.sim_time_s = run.sim_time_s;
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (progress) progress(done, count);
-    }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned j = 1; j < std::max(1u, jobs); ++j) workers.emplace_back(work);
-  work();
-  for (std::thread& t : workers) t.join();
+  run_in_parallel(
+      count, jobs,
+      [&](std::size_t i) {
+        Scenario variant = scenario;
+        variant.seed = first_seed + i;
+        const RunResult run = run_scenario(variant);
+        SweepRun& r = result.runs[i];
+        r.seed = variant.seed;
+        r.outcome = run.outcome;
+        r.detail =
+            run.outcome == RunOutcome::kCollision ? run.collision_description : formation::to_string(run.leader_status);
+        r.min_clearance_m = run.min_clearance_m;
+        r.time_to_goal_s = run.goal_reached ? run.time_to_goal_s : -1.0;
+        r.sim_time_s = run.sim_time_s;
+      },
+      progress);
   for (const SweepRun& r : result.runs) {
     switch (r.outcome) {
       case RunOutcome::kSuccess: ++result.successes; break;

@@ -1,19 +1,17 @@
 #include "harness/suite/suite.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "harness/run/experiment_runner.h"
 #include "harness/run/motion_figures.h"
+#include "harness/run/parallel_runs.h"
 
 namespace harness {
 namespace {
@@ -128,21 +126,7 @@ SuiteResult run_suite(std::uint64_t seed, std::size_t count, unsigned jobs,
   SuiteResult result;
   result.seed = seed;
   result.cases.resize(count);
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex progress_mutex;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
-      result.cases[i] = run_case(seed, i);
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (progress) progress(done, count);
-    }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned j = 1; j < std::max(1u, jobs); ++j) workers.emplace_back(work);
-  work();
-  for (std::thread& t : workers) t.join();
+  run_in_parallel(count, jobs, [&](std::size_t i) { result.cases[i] = run_case(seed, i); }, progress);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

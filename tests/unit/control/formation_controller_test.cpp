@@ -11,9 +11,13 @@
 #include "formation/config/load_formation_config.h"
 #include "harness/sim/diff_drive_robot.h"
 #include "harness/sim/segment_world.h"
+#include "team_states.h"
 
 namespace formation {
 namespace {
+
+using testing::input_for;
+using testing::team_at_rest;
 
 FormationConfig triangle_config() {
   return load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
@@ -29,19 +33,6 @@ formation:
   shape: {leader: [0.0, 0.0], left: [-1.2, 0.9], right: [-1.2, -0.9]}
   links: [{robots: [leader, left]}, {robots: [leader, right]}]
 )", "triangle_without_rear_link.yaml");
-}
-
-// The team at its rest shape around a leader at T_world_leader, all stamped `now_s`.
-std::vector<std::optional<RobotState>> team_at_rest(const FormationConfig& config,
-                                                    const Pose2& T_world_leader, double now_s) {
-  std::vector<std::optional<RobotState>> team;
-  for (const Eigen::Vector2d& offset : config.shape_offsets_leader_m) {
-    RobotState state;
-    state.T_world_robot = Pose2{T_world_leader.transform_point(offset), T_world_leader.heading_rad};
-    state.stamp_s = now_s;
-    team.push_back(state);
-  }
-  return team;
 }
 
 LaserScan empty_scan(double stamp_s) {
@@ -61,16 +52,6 @@ harness::SegmentWorld wall_beside_left_front(const Eigen::Vector2d& p_world_m) {
   const Eigen::Vector2d from = p_world_m + Eigen::Vector2d(0.1, 0.27);
   const Eigen::Vector2d to = p_world_m + Eigen::Vector2d(0.3, 0.27);
   return harness::SegmentWorld({{from, to}});
-}
-
-ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotState>>& team,
-                       const LaserScan* scan, double now_s) {
-  ControlInput input;
-  input.now_s = now_s;
-  input.own = *team[self];
-  input.scan = scan;
-  input.team = team;
-  return input;
 }
 
 // One cycle of a fresh controller of robot `self`, its laser showing nothing, at `now_s`.

@@ -16,35 +16,17 @@
 #include "formation/control/structure_stage.h"
 #include "formation/planning/planner_reactor.h"
 #include "harness/sim/segment_world.h"
+#include "team_states.h"
 #include "free_map.h"
 
 namespace formation {
 namespace {
 
+using testing::input_for;
+using testing::team_at_rest;
+
 FormationConfig triangle() {
   return load_formation_config(std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml");
-}
-
-std::vector<std::optional<RobotState>> team_at_rest(const FormationConfig& config, const Pose2& T_world_leader,
-                                                    double now_s) {
-  std::vector<std::optional<RobotState>> team;
-  for (const Eigen::Vector2d& offset : config.shape_offsets_leader_m) {
-    RobotState state;
-    state.T_world_robot = Pose2{T_world_leader.transform_point(offset), T_world_leader.heading_rad};
-    state.stamp_s = now_s;
-    team.push_back(state);
-  }
-  return team;
-}
-
-ControlInput input_for(RobotIndex self, const std::vector<std::optional<RobotState>>& team, const LaserScan* scan,
-                       double now_s) {
-  ControlInput input;
-  input.now_s = now_s;
-  input.own = *team[self];
-  input.scan = scan;
-  input.team = team;
-  return input;
 }
 
 LaserScan scan_of(const harness::SegmentWorld& world, const Pose2& T_world_robot, double stamp_s) {
