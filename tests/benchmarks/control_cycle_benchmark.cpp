@@ -79,7 +79,7 @@ void BM_FollowerControlCycle(benchmark::State& state) {
 }
 
 // The same cycle after the follower has turned once round on the spot, a scan every 10
-// degrees: the braking limit's memory (ControllerOptions::return_memory_s) holds the
+// degrees: the braking limit's memory (BrakingLimitOptions::return_memory_s) holds the
 // corridor's walls behind the laser's view, and they count as returns.
 void BM_FollowerControlCycleWithRememberedWalls(benchmark::State& state) {
   const Scene& s = scene();

@@ -46,8 +46,7 @@ struct EnvironmentForceOptions {
   /// A wall beyond whose zone the robot lies, with its near end not between the robot and
   /// the leader (the robot is past it in the leader's direction), pushes it only across
   /// the leader's heading: the part of Fr along the heading is dropped. Not a config key:
-  /// the controller sets it while a follower is relieved from a stall
-  /// (ControllerOptions::stall_relief).
+  /// EnvironmentStage sets it while a follower is relieved from a stall (StallRelief).
   bool past_walls_push_only_across = false;
   /// Bound on the force of one segment, repulsive plus tangential [N], > 0.
   double max_segment_force_N = 40.0;
