@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -69,20 +70,24 @@ SuiteCase draw_suite_case(std::uint64_t suite_seed, std::size_t index) {
   SuiteCase c;
   c.index = index;
   c.map_kind = kMapKinds[std::uniform_int_distribution<int>(0, 3)(g)];
+  std::optional<formation::FormationConfig> drawn_config;  // parsed once per formation drawn
   for (int attempt = 0; attempt < 200; ++attempt) {
     // A new formation every ten draws: one too wide for the kind of map never fits.
     if (attempt % 10 == 0) {
       c.shape = kShapes[std::uniform_int_distribution<int>(0, 4)(g)];
       c.robots = std::uniform_int_distribution<int>(2, 8)(g);
       c.spacing_m = centimetres(uniform(0.8, 2.5, &g));
+      drawn_config.reset();
     }
-    formation::FormationConfig config;
-    try {
-      config = quick_formation(c.shape, c.robots, c.spacing_m);
-    } catch (const formation::ConfigError&) {
-      c.spacing_m = centimetres(uniform(0.8, 2.5, &g));  // robots on each other: another spacing
-      continue;
+    if (!drawn_config) {
+      try {
+        drawn_config = quick_formation(c.shape, c.robots, c.spacing_m);
+      } catch (const formation::ConfigError&) {
+        c.spacing_m = centimetres(uniform(0.8, 2.5, &g));  // robots on each other: another spacing
+        continue;
+      }
     }
+    const formation::FormationConfig& config = *drawn_config;
     // The start as a scenario file writes it: centimetres and hundredths of a degree.
     c.facing_away = c.map_kind != MapKind::kCorridors && uniform(0.0, 1.0, &g) < 0.25;
     const auto start_pose = [&](const Eigen::Vector2d& p, double heading_rad, double* heading_deg) {

@@ -22,10 +22,9 @@ LaserScan forward_scan(double stamp_s, double range_m = 8.0) {
   return scan;
 }
 
-std::vector<Eigen::Vector2d> unseen(const RecentReturns& memory, const LaserScan& scan, const Pose2& T_world_robot,
-                                    double now_s) {
+std::vector<Eigen::Vector2d> unseen(const RecentReturns& memory, const LaserScan& scan, const Pose2& T_world_robot) {
   std::vector<Eigen::Vector2d> points;
-  memory.append_unseen(scan, T_world_robot, now_s, &points);
+  memory.append_unseen(scan, T_world_robot, &points);
   return points;
 }
 
@@ -36,7 +35,7 @@ TEST(RecentReturns, AReturnTheRobotTurnedAwayFromIsHandedBackInTheNewRobotFrame)
   const Pose2 T_world_before{{1.0, 2.0}, 0.0};
   memory.record({{0.2, 0.27}}, T_world_before, 0.0, 0.0);
   const Pose2 T_world_after{{1.0, 2.0}, -M_PI / 2.0};
-  const std::vector<Eigen::Vector2d> points = unseen(memory, forward_scan(1.0), T_world_after, 1.0);
+  const std::vector<Eigen::Vector2d> points = unseen(memory, forward_scan(1.0), T_world_after);
   ASSERT_EQ(points.size(), 1u);
   // World (1.2, 2.27); robot frame after: x = -0.27, y = 0.2.
   EXPECT_NEAR(points[0].x(), -0.27, 1e-12);
@@ -50,13 +49,13 @@ TEST(RecentReturns, AReturnInTheCurrentViewIsLeftToTheScanUnlessItsBeamIsInvalid
   const Pose2 T_world_robot{{0.0, 0.0}, 0.0};
   memory.record({{1.16, 0.0}}, T_world_robot, 0.0, 0.0);  // on the sensor's beam 90 (straight ahead)
   LaserScan scan = forward_scan(0.5);
-  EXPECT_TRUE(unseen(memory, scan, T_world_robot, 0.5).empty());
+  EXPECT_TRUE(unseen(memory, scan, T_world_robot).empty());
   scan.ranges_m[90] = 9.0;  // no echo: a valid reading that sees through where the return was
-  EXPECT_TRUE(unseen(memory, scan, T_world_robot, 0.5).empty());
+  EXPECT_TRUE(unseen(memory, scan, T_world_robot).empty());
   scan.ranges_m[90] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(unseen(memory, scan, T_world_robot, 0.5).size(), 1u);
+  EXPECT_EQ(unseen(memory, scan, T_world_robot).size(), 1u);
   scan.ranges_m.clear();  // a scan with no beams covers nothing
-  EXPECT_EQ(unseen(memory, scan, T_world_robot, 0.5).size(), 1u);
+  EXPECT_EQ(unseen(memory, scan, T_world_robot).size(), 1u);
 }
 
 TEST(RecentReturns, ForgetsWhatIsOlderThanItsMemoryOrFartherThanItsRadius) {
@@ -74,14 +73,14 @@ TEST(RecentReturns, ForgetsWhatIsOlderThanItsMemoryOrFartherThanItsRadius) {
     }
   };
   move_for(2.9);
-  EXPECT_EQ(unseen(memory, scan, T_world_robot, now_s).size(), 2u);  // younger than memory_s
+  EXPECT_EQ(unseen(memory, scan, T_world_robot).size(), 2u);  // younger than memory_s
   move_for(0.2);
-  EXPECT_TRUE(unseen(memory, scan, T_world_robot, now_s).empty());
+  EXPECT_TRUE(unseen(memory, scan, T_world_robot).empty());
   // 0.2 m on (along world -x), the far return is 1.6 m away: beyond the radius.
   RecentReturns near(3.0, 1.5);
   near.record({{0.3, 0.0}, {1.4, 0.0}}, Pose2{}, 0.0, 0.0);
   const Pose2 T_world_moved{{-0.2, 0.0}, M_PI};
-  EXPECT_EQ(unseen(near, scan, T_world_moved, 1.0).size(), 1u);
+  EXPECT_EQ(unseen(near, scan, T_world_moved).size(), 1u);
   near.record({}, T_world_moved, 1.0, 1.0);
   EXPECT_EQ(near.size(), 1u);  // and it is forgotten at the next record
 }
@@ -94,7 +93,7 @@ TEST(RecentReturns, AStandingRobotForgetsNothing) {
   memory.record({{-0.4, 0.3}}, Pose2{}, 0.0, 0.0);
   for (int k = 1; k <= 600; ++k) memory.record({}, Pose2{{0.0, 0.0}, 0.01 * k}, 0.1 * k, 0.1 * k);  // turning, 60 s
   EXPECT_EQ(memory.size(), 1u);
-  EXPECT_EQ(unseen(memory, forward_scan(60.0), Pose2{{0.0, 0.0}, 0.0}, 60.0).size(), 1u);
+  EXPECT_EQ(unseen(memory, forward_scan(60.0), Pose2{{0.0, 0.0}, 0.0}).size(), 1u);
 }
 
 // A wall seen scan after scan by a robot standing still is remembered once per 2 cm cell.
@@ -105,11 +104,11 @@ TEST(RecentReturns, KeepsOneReturnPerCellTheNewest) {
   for (int k = 0; k < 20; ++k) memory.record(wall, Pose2{}, 0.1 * k, 0.1 * k);
   EXPECT_EQ(memory.size(), wall.size());
   const Pose2 facing_away{{0.0, 0.0}, M_PI};
-  EXPECT_EQ(unseen(memory, forward_scan(4.95), facing_away, 4.95).size(), wall.size());
+  EXPECT_EQ(unseen(memory, forward_scan(4.95), facing_away).size(), wall.size());
   // Two returns in one cell: the later in beam order is kept.
   RecentReturns one_cell(3.0, 1.5);
   one_cell.record({{0.501, 0.001}, {0.519, 0.019}}, Pose2{}, 0.0, 0.0);
-  const std::vector<Eigen::Vector2d> points = unseen(one_cell, forward_scan(0.0), facing_away, 0.0);
+  const std::vector<Eigen::Vector2d> points = unseen(one_cell, forward_scan(0.0), facing_away);
   ASSERT_EQ(points.size(), 1u);
   EXPECT_NEAR(points[0].x(), -0.519, 1e-12);
 }
@@ -134,9 +133,9 @@ TEST(RecentReturns, ClearedItForgetsEverythingAndTakesTheLastScanAgain) {
   memory.clear();
   EXPECT_EQ(memory.size(), 0u);
   const Pose2 facing_away{{0.0, 0.0}, M_PI};
-  EXPECT_TRUE(unseen(memory, forward_scan(1.0), facing_away, 1.0).empty());
+  EXPECT_TRUE(unseen(memory, forward_scan(1.0), facing_away).empty());
   memory.record({{0.5, 0.0}}, Pose2{{5.0, 0.0}, 0.0}, 1.0, 1.0);
-  const std::vector<Eigen::Vector2d> points = unseen(memory, forward_scan(1.0), Pose2{{5.0, 0.0}, M_PI}, 1.0);
+  const std::vector<Eigen::Vector2d> points = unseen(memory, forward_scan(1.0), Pose2{{5.0, 0.0}, M_PI});
   ASSERT_EQ(points.size(), 1u);
   EXPECT_NEAR(points[0].x(), -0.5, 1e-12);
 }

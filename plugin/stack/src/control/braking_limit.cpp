@@ -98,7 +98,7 @@ void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, c
   // Ground the scan no longer shows, beside and behind the robot, is taken from the
   // remembered returns. A return on a teammate's zone is not remembered: the radio places
   // the teammate, and where it was is not where it is.
-  recent_returns_.append_unseen(placed_scan, frame.T_memory_robot, input.now_s, &obstacles_.points_robot_m);
+  recent_returns_.append_unseen(placed_scan, frame.T_memory_robot, &obstacles_.points_robot_m);
   static_returns_robot_m_.clear();
   for (const Eigen::Vector2d& p : diag->scan.kept.points_robot_m) {
     const bool on_teammate = std::any_of(teammate_zones_.begin(), teammate_zones_.end(), [&](const TeammateZone& zone) {

@@ -28,6 +28,7 @@ InputCheck::InputCheck(const FormationSpec& spec, RobotIndex self, const InputCh
   for (const TorsionalLink& link : spec.torsional_links) has_torsional_link |= link.a == self || link.b == self;
   torsion_needs_leader_ = spec.angle_reference == AngleReference::kLeaderHeading && self != spec.leader && has_torsional_link;
   for (RobotIndex k = 0; k < spec.robot_count(); ++k) linked_[k] = k != self && spec.linked(self, k);
+  has_links_ = std::find(linked_.begin(), linked_.end(), true) != linked_.end();
 }
 
 std::optional<SafeStopReason> InputCheck::check(const ControlInput& input, ControlDiagnostics* diag) {
@@ -55,8 +56,7 @@ std::optional<SafeStopReason> InputCheck::check(const ControlInput& input, Contr
     return SafeStopReason::kTeammateStale;
   }
   // A robot with no links at all (a formation of one) has nothing to wait for.
-  const bool has_links = std::find(linked_.begin(), linked_.end(), true) != linked_.end();
-  if (has_links && !any_linked_fresh) return SafeStopReason::kNoFreshLink;
+  if (has_links_ && !any_linked_fresh) return SafeStopReason::kNoFreshLink;
   endpoints_[self_] = LinkEndpoint{input.own.T_world_robot.translation_m, input.own.velocity_world_mps()};
 
   if (is_leader) {

@@ -32,7 +32,7 @@ bool covered_by(const LaserScan& scan, const Eigen::Vector2d& p_robot_m) {
 
 RecentReturns::RecentReturns(double memory_s, double radius_m) : memory_s_(memory_s), radius_m_(radius_m) {}
 
-void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_robot, double now_s,
+void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_robot,
                                   std::vector<Eigen::Vector2d>* points_robot_m) const {
   for (const Entry& entry : entries_) {
     if (clock_s_ - entry.clock_s > memory_s_) continue;

@@ -78,6 +78,7 @@ class InputCheck {
   InputCheckOptions options_;
   bool torsion_needs_leader_ = false;
   std::vector<bool> linked_;  // linked_[k]: a link joins this robot and robot k
+  bool has_links_ = false;
   std::vector<bool> fresh_;
   bool leader_fresh_ = false;
   std::vector<std::optional<LinkEndpoint>> endpoints_;

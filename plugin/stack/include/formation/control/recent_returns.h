@@ -33,11 +33,11 @@ class RecentReturns {
   RecentReturns(double memory_s, double radius_m);
 
   /// Appends to `points_robot_m` (robot frame at T_memory_robot, m) every remembered return
-  /// younger than memory_s at `now_s` [s] and within radius_m whose bearing from the
-  /// sensor no reading of `scan` covers: outside its angular range, or on a beam whose
-  /// reading is invalid. Where `scan` has a valid reading the scan itself is the newer
+  /// younger than memory_s on the memory's clock (as of the last record()) and within
+  /// radius_m whose bearing from the sensor no reading of `scan` covers: outside its
+  /// angular range, or on a beam whose reading is invalid. Where `scan` has a valid reading the scan itself is the newer
   /// word, so remembered returns there (a teammate or person since gone) are not used.
-  void append_unseen(const LaserScan& scan, const Pose2& T_memory_robot, double now_s,
+  void append_unseen(const LaserScan& scan, const Pose2& T_memory_robot,
                      std::vector<Eigen::Vector2d>* points_robot_m) const;
 
   /// Remembers `returns_robot_m` (robot frame at T_memory_robot, the robot's pose in the
