@@ -1,6 +1,6 @@
 // formation-harness: runs a formation scenario in simulation, verifies it with FCL, and
 // writes trajectory.csv and metrics.json (and observations.json when the scenario names the
-// paper's observations); sweeps seeds; reproduces the paper's experiments.
+// paper's observations); sweeps seeds and merges a sweep's shards; reproduces the paper's experiments.
 //
 // Exit status: 0 goal reached and collision-free (reproduce: every observation holds); 1
 // the run failed its verdict (collision, timeout, stuck, a stop by the planner; reproduce:
@@ -27,6 +27,7 @@
 #include "harness/run/experiment_runner.h"
 #include "harness/run/run_outputs.h"
 #include "harness/run/sweep.h"
+#include "harness/run/sweep_merge.h"
 #include "harness/run/verify_recording.h"
 #include "harness/scenario/load_scenario.h"
 #include "harness/scenario/quick_scenario.h"
@@ -274,6 +275,15 @@ int main(int argc, char** argv) {
   FaultFlags sweep_faults;
   add_fault_options(sweep, &sweep_faults);
 
+  CLI::App* merge = app.add_subcommand(
+      "merge", "combine shards of one sweep (sweeps of consecutive seeds) into the summary one sweep would write");
+  std::vector<std::string> merge_shards;
+  std::string merge_out;
+  bool merge_force = false;
+  merge->add_option("shards", merge_shards, "directories written by 'sweep'")->required();
+  merge->add_option("--out", merge_out, "directory for the merged summary.json, summary.md, runs.csv and plots")->required();
+  merge->add_flag("--force", merge_force, "overwrite a summary already in --out");
+
   CLI::App* suite = app.add_subcommand(
       "suite", "run a generated suite of maps, formations, starts and goals, and summarise the outcomes");
   std::size_t suite_cases = 0;
@@ -405,6 +415,35 @@ int main(int argc, char** argv) {
     return c.collisions == 0 ? 0 : 1;
   }
 
+  if (merge->parsed()) {
+    harness::SweepOutput merged;
+    try {
+      std::vector<harness::SweepOutput> shards;
+      for (const std::string& dir : merge_shards) shards.push_back(harness::read_sweep_output(dir));
+      merged = harness::merge_sweep_outputs(shards);
+    } catch (const formation::ConfigError& error) {
+      std::cerr << "formation-harness: " << error.what() << "\n";
+      return 2;
+    }
+    const std::filesystem::path out(merge_out);
+    if (!prepare_output_dir(out, {"summary.json"}, merge_force, "a summary")) return 2;
+    try {
+      harness::write_sweep_summary(merged.result, merged.header, out.string());
+    } catch (const std::exception& e) {
+      std::cerr << "formation-harness: " << e.what() << "\n";
+      return 2;
+    }
+    draw_sweep_report(out.string());
+    const harness::SweepResult& result = merged.result;
+    std::printf("%s: %zu shards, %zu runs (seeds %llu-%llu): %zu successes, %zu graceful stops, %zu timeouts, "
+                "%zu collisions (%.1f %% success)\n",
+                merged.header.scenario_name.c_str(), merged.header.shards.size(), result.runs.size(),
+                static_cast<unsigned long long>(result.runs.front().seed),
+                static_cast<unsigned long long>(result.runs.back().seed), result.successes, result.graceful_stops,
+                result.timeouts, result.collisions, 100.0 * result.success_rate());
+    return result.collisions == 0 ? 0 : 1;
+  }
+
   if (sweep->parsed()) {
     namespace fs = std::filesystem;
     harness::Scenario base;
@@ -425,7 +464,7 @@ int main(int argc, char** argv) {
                  : nullptr);
     const std::string replay = "formation-harness run " + base.source + " --seed SEED --out DIR" + fault_flags_text(sweep_faults);
     try {
-      harness::write_sweep_summary(result, base, jobs, replay, out.string());
+      harness::write_sweep_summary(result, harness::sweep_header(base, jobs, replay), out.string());
     } catch (const std::exception& e) {
       std::cerr << "formation-harness: " << e.what() << "\n";
       return 2;

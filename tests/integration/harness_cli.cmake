@@ -83,6 +83,38 @@ if(NOT last_stderr MATCHES "--blackout: 'ghost' is not a robot")
 endif()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run3" --motor-failure left)
 
+# merge: two shards of 4 seeds equal one sweep of 8, per seed (runs.csv byte for byte) and
+# in every count; shards that overlap, leave a gap or differ in faults are refused.
+expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 8 --jobs 2 --out "${WORK_DIR}/whole" --scan-drop 0.2)
+expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 4 --jobs 1 --out "${WORK_DIR}/shard0" --scan-drop 0.2)
+expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 4 --first-seed 5 --jobs 1 --out "${WORK_DIR}/shard1"
+            --scan-drop 0.2)
+expect_exit(0 "${HARNESS}" merge "${WORK_DIR}/shard1" "${WORK_DIR}/shard0" --out "${WORK_DIR}/merged")
+file(READ "${WORK_DIR}/whole/runs.csv" whole_rows)
+file(READ "${WORK_DIR}/merged/runs.csv" merged_rows)
+if(NOT whole_rows STREQUAL merged_rows)
+  message(FATAL_ERROR "merged runs.csv differs from one sweep's:\n${merged_rows}\nvs\n${whole_rows}")
+endif()
+file(READ "${WORK_DIR}/whole/summary.json" whole_summary)
+file(READ "${WORK_DIR}/merged/summary.json" merged_summary)
+foreach(key runs successes graceful_stops timeouts collisions success_rate first_seed last_seed failed_runs faults
+        scenario_file inputs_fingerprint build_fingerprint replay)
+  string(JSON a GET "${whole_summary}" ${key})
+  string(JSON b GET "${merged_summary}" ${key})
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "merged summary.json's ${key} is ${b}, one sweep's ${a}")
+  endif()
+endforeach()
+expect_exit(2 "${HARNESS}" merge "${WORK_DIR}/shard0" "${WORK_DIR}/whole" --out "${WORK_DIR}/merged2")
+if(NOT last_stderr MATCHES "overlap shard")
+  message(FATAL_ERROR "merge does not name the overlap: ${last_stderr}")
+endif()
+expect_exit(2 "${HARNESS}" merge "${WORK_DIR}/shard0" "${WORK_DIR}/sweep" --out "${WORK_DIR}/merged2")
+if(NOT last_stderr MATCHES "faults")
+  message(FATAL_ERROR "merge does not name the differing faults: ${last_stderr}")
+endif()
+expect_exit(2 "${HARNESS}" merge "${WORK_DIR}/shard1" --out "${WORK_DIR}/merged")
+
 # reproduce (the budget is a minute, so the exit status never depends on the machine's speed):
 # a scenario without observations is bad input; a run whose observations do not
 # all hold exits 1 and still writes its folder and the summary; one whose do, 0.

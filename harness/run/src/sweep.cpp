@@ -9,8 +9,21 @@
 
 #include "harness/run/experiment_runner.h"
 #include "harness/run/parallel_runs.h"
+#include "harness/run/sweep_identity.h"
 
 namespace harness {
+
+void count_outcomes(SweepResult* result) {
+  result->successes = result->graceful_stops = result->timeouts = result->collisions = 0;
+  for (const SweepRun& r : result->runs) {
+    switch (r.outcome) {
+      case RunOutcome::kSuccess: ++result->successes; break;
+      case RunOutcome::kGracefulStop: ++result->graceful_stops; break;
+      case RunOutcome::kTimeout: ++result->timeouts; break;
+      case RunOutcome::kCollision: ++result->collisions; break;
+    }
+  }
+}
 
 SweepResult run_sweep(const Scenario& scenario, std::uint64_t first_seed, std::size_t count, unsigned jobs,
                       const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -33,14 +46,7 @@ SweepResult run_sweep(const Scenario& scenario, std::uint64_t first_seed, std::s
         r.sim_time_s = run.sim_time_s;
       },
       progress);
-  for (const SweepRun& r : result.runs) {
-    switch (r.outcome) {
-      case RunOutcome::kSuccess: ++result.successes; break;
-      case RunOutcome::kGracefulStop: ++result.graceful_stops; break;
-      case RunOutcome::kTimeout: ++result.timeouts; break;
-      case RunOutcome::kCollision: ++result.collisions; break;
-    }
-  }
+  count_outcomes(&result);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -83,11 +89,24 @@ void open_or_throw(std::ofstream& out, const std::string& path) {
 
 }  // namespace
 
-void write_sweep_summary(const SweepResult& result, const Scenario& scenario, unsigned jobs,
-                         const std::string& replay_command, const std::string& dir) {
+SweepHeader sweep_header(const Scenario& scenario, unsigned jobs, const std::string& replay_command) {
+  SweepHeader h;
+  h.scenario_name = scenario.name;
+  h.scenario_file = scenario.source;
+  h.inputs_fingerprint = files_fingerprint(scenario.input_files);
+  h.build_fingerprint = running_executable_fingerprint();
+  h.faults_json = fault_levels(scenario).dump();
+  h.replay_command = replay_command;
+  h.jobs = jobs;
+  return h;
+}
+
+void write_sweep_summary(const SweepResult& result, const SweepHeader& header, const std::string& dir) {
   nlohmann::ordered_json j;
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = scenario.source;
+  j["scenario"] = header.scenario_name;
+  j["scenario_file"] = header.scenario_file;
+  j["inputs_fingerprint"] = header.inputs_fingerprint;
+  j["build_fingerprint"] = header.build_fingerprint;
   j["runs"] = result.runs.size();
   j["successes"] = result.successes;
   j["graceful_stops"] = result.graceful_stops;
@@ -95,15 +114,17 @@ void write_sweep_summary(const SweepResult& result, const Scenario& scenario, un
   j["collisions"] = result.collisions;
   j["success_rate"] = result.success_rate();
   j["first_seed"] = result.runs.empty() ? 0 : result.runs.front().seed;
-  j["faults"] = fault_levels(scenario);
+  j["last_seed"] = result.runs.empty() ? 0 : result.runs.back().seed;
+  j["faults"] = nlohmann::ordered_json::parse(header.faults_json);
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (const SweepRun& r : result.runs) {
     if (r.outcome != RunOutcome::kSuccess) failed.push_back({{"seed", r.seed}, {"outcome", to_string(r.outcome)}, {"detail", r.detail}});
   }
   j["failed_runs"] = failed;
-  j["replay"] = replay_command;
-  j["jobs"] = jobs;
+  j["replay"] = header.replay_command;
+  j["jobs"] = header.jobs;
   j["wall_time_s"] = result.wall_time_s;
+  if (!header.shards.empty()) j["shards"] = header.shards;
   std::ofstream json;
   open_or_throw(json, dir + "/summary.json");
   json << j.dump(2) << "\n";
@@ -120,9 +141,11 @@ void write_sweep_summary(const SweepResult& result, const Scenario& scenario, un
 
   std::ofstream md;
   open_or_throw(md, dir + "/summary.md");
-  md << "# Sweep of " << scenario.name << "\n\n";
-  md << result.runs.size() << " seeds from " << j["first_seed"].get<std::uint64_t>() << ", " << jobs << " jobs, "
-     << result.wall_time_s << " s.\n\n";
+  md << "# Sweep of " << header.scenario_name << "\n\n";
+  md << result.runs.size() << " seeds from " << j["first_seed"].get<std::uint64_t>() << ", " << header.jobs << " jobs, "
+     << result.wall_time_s << " s";
+  if (!header.shards.empty()) md << " in all, merged from " << header.shards.size() << " shards";
+  md << ".\n\n";
   md << "| outcome | runs |\n|---|---|\n";
   md << "| success | " << result.successes << " |\n| graceful stop | " << result.graceful_stops << " |\n";
   md << "| timeout | " << result.timeouts << " |\n| collision | " << result.collisions << " |\n\n";
@@ -135,7 +158,7 @@ void write_sweep_summary(const SweepResult& result, const Scenario& scenario, un
       md << "| " << f["seed"].get<std::uint64_t>() << " | " << f["outcome"].get<std::string>() << " | "
          << f["detail"].get<std::string>() << " |\n";
     }
-    md << "\nReplay one, with the same faults: `" << replay_command << "`\n\n";
+    md << "\nReplay one, with the same faults: `" << header.replay_command << "`\n\n";
   }
   md << "![outcomes](outcomes.png)\n![minimum clearance](min_clearance.png)\n![time to goal](time_to_goal.png)\n";
 }

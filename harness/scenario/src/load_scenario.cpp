@@ -128,7 +128,7 @@ void check_scenario_geometry(const Scenario& s) {
 // A variant names its base scenario with `base:`; the base's top-level keys fill in the
 // ones the variant leaves out. Paths resolve from the variant's folder, so the base must
 // lie beside it; a base has no base of its own.
-YAML::Node with_base(const Context& ctx, const std::string& path, YAML::Node root) {
+YAML::Node with_base(const Context& ctx, const std::string& path, YAML::Node root, std::vector<std::string>* files) {
   const YAML::Node base_node = root["base"];
   if (!base_node.IsDefined()) return root;
   const std::string base_name = read_string(ctx, base_node, "base");
@@ -137,6 +137,7 @@ YAML::Node with_base(const Context& ctx, const std::string& path, YAML::Node roo
     ctx.fail(base_node, "base", "'" + base_name + "' must lie in the variant's folder (paths resolve from there)");
   }
   const YAML::Node base = load_yaml_map(base_path.string());
+  files->push_back(base_path.lexically_normal().string());
   if (base["base"].IsDefined()) ctx.fail(base_node, "base", "'" + base_name + "' has a base of its own; one level only");
   YAML::Node merged(YAML::NodeType::Map);
   for (const auto& entry : base) merged[key_name(ctx, entry.first, "")] = entry.second;
@@ -149,10 +150,11 @@ YAML::Node with_base(const Context& ctx, const std::string& path, YAML::Node roo
 
 Scenario load_scenario(const std::string& path) {
   const Context ctx(path);
-  const YAML::Node root = with_base(ctx, path, load_yaml_map(path));
-  MapReader r(ctx, root, "");
   Scenario s;
   s.source = std::filesystem::absolute(path).lexically_normal().string();
+  s.input_files.push_back(s.source);
+  const YAML::Node root = with_base(ctx, path, load_yaml_map(path), &s.input_files);
+  MapReader r(ctx, root, "");
   s.name = r.has("name") ? read_string(ctx, r.child("name"), "name") : std::filesystem::path(path).stem().string();
 
   if (!r.has("map")) ctx.fail(root, "map", "missing");
@@ -160,7 +162,14 @@ Scenario load_scenario(const std::string& path) {
   s.leader_map = r.has("leader_map") ? read_map(ctx, path, r.child("leader_map"), "leader_map") : s.world_map;
 
   if (!r.has("formation")) ctx.fail(root, "formation", "missing (the formation config file)");
-  s.formation = formation::load_formation_config(resolve(path, read_string(ctx, r.child("formation"), "formation")));
+  const std::string formation_path = resolve(path, read_string(ctx, r.child("formation"), "formation"));
+  s.formation = formation::load_formation_config(formation_path);
+  s.input_files.push_back(formation_path);
+  for (const formation::OccupancyMap* map : {&s.world_map, &s.leader_map}) {
+    for (const std::string& file : {map->source, map->image_path}) {
+      if (std::find(s.input_files.begin(), s.input_files.end(), file) == s.input_files.end()) s.input_files.push_back(file);
+    }
+  }
   if (s.formation.shape_offsets_leader_m.empty()) {
     ctx.fail(root["formation"], "formation", "the formation config needs a shape, to place the robots");
   }

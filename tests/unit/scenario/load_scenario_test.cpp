@@ -222,6 +222,15 @@ TEST_F(ScenarioFiles, AVariantTakesItsBaseKeysAndReplacesSome) {
   EXPECT_DOUBLE_EQ(v.duration_s, 20.0);
   EXPECT_EQ(v.seed, 7u);                                  // from the base
   EXPECT_EQ(v.goal_world_m, Eigen::Vector2d(25.0, 0.0));  // from the base
+  // Every file the variant was read from is named, once each, for a sweep's fingerprint.
+  const std::vector<std::string> inputs{fs::absolute(variant).lexically_normal().string(),
+                                        (dir_ / "s.yaml").lexically_normal().string(),
+                                        std::string(FORMATION_SOURCE_DIR) + "/plugin/config/triangle.yaml",
+                                        kDemo + "narrowing_corridor.yaml", kDemo + "narrowing_corridor.pgm"};
+  ASSERT_EQ(v.input_files.size(), inputs.size());
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    EXPECT_EQ(fs::weakly_canonical(v.input_files[k]), fs::weakly_canonical(inputs[k])) << k;
+  }
   const Scenario bundled = load_scenario(std::string(FORMATION_SOURCE_DIR) + "/maps/campus/campus_5.scenario.yaml");
   EXPECT_EQ(bundled.formation.formation.robot_count(), 5u);
   EXPECT_TRUE(bundled.observations && bundled.observations->blocked_street);

@@ -28,6 +28,27 @@ struct SweepResult {
   double success_rate() const { return runs.empty() ? 0.0 : static_cast<double>(successes) / runs.size(); }
 };
 
+/// Sets the four outcome counts from `result->runs`.
+void count_outcomes(SweepResult* result);
+
+/// What a sweep's summary says about how its runs were made. Two sweeps whose headers
+/// agree in everything but `jobs` give the same outcome per seed, so their runs can be
+/// merged (harness/run/sweep_merge.h).
+struct SweepHeader {
+  std::string scenario_name;
+  std::string scenario_file;         ///< absolute
+  std::string inputs_fingerprint;    ///< content of every input file (sweep_identity.h)
+  std::string build_fingerprint;     ///< content of the harness executable that ran it
+  std::string faults_json;           ///< the fault levels, as summary.json's "faults"
+  std::string replay_command;        ///< reruns one seed, "SEED" where the seed goes
+  unsigned jobs = 1;                 ///< parallel runs, summed over merged shards
+  std::vector<std::string> shards;   ///< the shard directories merged, empty for one sweep
+};
+
+/// The header of a sweep of `scenario` on `jobs` threads with the given replay command.
+/// Throws std::runtime_error when an input file or the executable cannot be read.
+SweepHeader sweep_header(const Scenario& scenario, unsigned jobs, const std::string& replay_command);
+
 /// Runs `scenario` with seeds first_seed, first_seed + 1, ... (`count` of them) on `jobs`
 /// threads (>= 1). Each run is independent of the others and of the thread it ran on, so
 /// a seed's outcome is what `formation-harness run --seed` gives. `progress(done, count)`
@@ -35,10 +56,8 @@ struct SweepResult {
 SweepResult run_sweep(const Scenario& scenario, std::uint64_t first_seed, std::size_t count, unsigned jobs,
                       const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// Writes summary.json, summary.md and runs.csv (one row per seed) into `dir`.
-/// `replay_command` is the command that reruns one seed with the same faults, with
-/// "SEED" where the seed goes. Throws std::runtime_error when a file cannot be written.
-void write_sweep_summary(const SweepResult& result, const Scenario& scenario, unsigned jobs,
-                         const std::string& replay_command, const std::string& dir);
+/// Writes summary.json, summary.md and runs.csv (one row per seed) into `dir`. Throws
+/// std::runtime_error when a file cannot be written.
+void write_sweep_summary(const SweepResult& result, const SweepHeader& header, const std::string& dir);
 
 }  // namespace harness

@@ -28,6 +28,9 @@ enum class LeaderPlanner { kPlannerReactor, kStraightLine };
 struct Scenario {
   std::string name;
   std::string source;  ///< the scenario file
+  /// Every file the scenario was read from: itself, its base, the formation config and the
+  /// maps with their images. A sweep's identity is their content (harness/run/sweep_identity.h).
+  std::vector<std::string> input_files;
   /// The world: the map the robots move in, and the leader's prior map (the same map
   /// unless the scenario names another, e.g. one without an obstacle that appears).
   formation::OccupancyMap world_map;
