@@ -76,6 +76,12 @@ if(FORMATION_BUILD_TESTS)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/harness_cli
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/harness_cli.cmake)
 
+  # scripts/sweep-on-slurm on a one-node Slurm cluster the test starts and stops itself.
+  add_test(NAME SlurmShardedSweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_sweep_test.sh $<TARGET_FILE:formation-harness>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_sweep)
+  set_tests_properties(SlurmShardedSweep PROPERTIES TIMEOUT 900)
+
   # Every Stage world and Player cfg in maps/ has its scenario's geometry (same image,
   # scale, start and goal): scripts/make-stage-pair --check regenerates them and compares.
   set(stage_pair_scenarios

@@ -272,6 +272,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs", jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 256));
   sweep->add_option("--out", sweep_out, "directory for summary.json, summary.md, runs.csv and plots")->required();
   sweep->add_flag("--force", sweep_force, "overwrite a summary already in --out");
+  bool sweep_check_only = false;
+  sweep->add_flag("--check-only", sweep_check_only, "check the scenario and the options, and run nothing");
   FaultFlags sweep_faults;
   add_fault_options(sweep, &sweep_faults);
 
@@ -453,6 +455,11 @@ int main(int argc, char** argv) {
     } catch (const formation::ConfigError& error) {
       std::cerr << "formation-harness: " << error.what() << "\n";
       return 2;
+    }
+    if (sweep_check_only) {
+      std::printf("%s: %zu seeds from %llu would run\n", base.name.c_str(), sweep_seeds,
+                  static_cast<unsigned long long>(first_seed));
+      return 0;
     }
     const fs::path out(sweep_out);
     if (!prepare_output_dir(out, {"summary.json"}, sweep_force, "a summary")) return 2;
