@@ -10,16 +10,31 @@ namespace {
 // Below this |curvature| [1/m] the arc is taken as straight (a radius of 1 km).
 constexpr double kStraightCurvature_per_m = 1e-3;
 
-// True when `p` (robot frame at the arc's start) lies under the footprint placed at arc
-// length s_m along the arc of curvature k.
-bool covered_at(const Eigen::Vector2d& p, double k, double s_m, const Footprint& footprint) {
-  const double heading = k * s_m;
-  const double c = std::cos(heading), sn = std::sin(heading);
-  const Eigen::Vector2d origin(std::sin(heading) / k, (1.0 - std::cos(heading)) / k);
-  const Eigen::Vector2d d = p - origin;
-  const double x = c * d.x() + sn * d.y();
-  const double y = -sn * d.x() + c * d.y();
-  return footprint.covers({x, y});
+// The footprint's pose after arc length s_m along the arc of curvature k (robot frame at
+// the arc's start): its heading's cosine and sine, and its centre.
+struct ArcPose {
+  double c = 1.0, s = 0.0;
+  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
+  ArcPose() = default;
+  ArcPose(double k, double s_m) {
+    const double heading = k * s_m;
+    c = std::cos(heading);
+    s = std::sin(heading);
+    origin_m = {s / k, (1.0 - c) / k};
+  }
+  // True when `p` lies under the footprint placed at this pose.
+  bool covers(const Eigen::Vector2d& p, const Footprint& footprint) const {
+    const Eigen::Vector2d d = p - origin_m;
+    return footprint.covers({c * d.x() + s * d.y(), -s * d.x() + c * d.y()});
+  }
+};
+
+// The poses at steps 0, 1, 2, ... of one arc, computed as far as the points ask for them:
+// one sine and cosine per step and arc, not per step and point. Reused by the thread.
+template <typename Pose, typename MakePose>
+const Pose& pose_at_step(std::vector<Pose>* poses, int i, const MakePose& make) {
+  while (static_cast<int>(poses->size()) <= i) poses->push_back(make(static_cast<int>(poses->size())));
+  return (*poses)[static_cast<std::size_t>(i)];
 }
 
 }  // namespace
@@ -43,6 +58,9 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
   const double near_m = std::max(0.0, std::abs(centre.y()) - half_width_m);
   // Each point is tested from the first step on; a point is reached at most once.
   const int steps = static_cast<int>(std::ceil(horizon_m / step_m));
+  thread_local std::vector<ArcPose> poses;
+  poses.clear();
+  const auto make_pose = [&](int i) { return ArcPose(curvature_per_m, std::min(horizon_m, i * step_m)); };
   double free_m = kInfinity;
   for (const Eigen::Vector2d& p : points_robot_m) {
     const double from_centre_m = (p - centre).norm();
@@ -50,9 +68,8 @@ double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, dou
     // A point under the footprint behind its centre is one the body drives off.
     if (p.x() <= 0.0 && footprint.covers(p)) continue;
     for (int i = 0; i <= steps; ++i) {
-      const double s_m = std::min(horizon_m, i * step_m);
       if ((i - 1) * step_m >= free_m) break;  // cannot be reached sooner than one found before
-      if (covered_at(p, curvature_per_m, s_m, footprint)) {
+      if (pose_at_step(&poses, i, make_pose).covers(p, footprint)) {
         free_m = i == 0 ? 0.0 : std::min(horizon_m, (i - 1) * step_m);
         break;
       }
@@ -71,6 +88,13 @@ double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, d
   // The corners' bearings from the centre (front left, front right, rear left, rear right).
   const double corner_rad = std::atan2(half_width_m, half_length_m);
   const double corner_bearings_rad[4] = {corner_rad, -corner_rad, M_PI - corner_rad, corner_rad - M_PI};
+  // The turned footprint's heading, cosine and sine, per step.
+  thread_local std::vector<Eigen::Vector2d> turns;
+  turns.clear();
+  const auto make_turn = [&](int i) {
+    const double angle = sign * std::min(horizon_rad, i * step_rad);
+    return Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  };
   double free_rad = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : points_robot_m) {
     const double range_m = p.norm();
@@ -92,9 +116,9 @@ double free_turn_angle_rad(const std::vector<Eigen::Vector2d>& points_robot_m, d
     }
     for (int i = 0; i <= steps; ++i) {
       if ((i - 1) * step_rad >= free_rad) break;
-      const double angle = sign * std::min(horizon_rad, i * step_rad);
-      // The point in the frame of the footprint turned by `angle`.
-      const double c = std::cos(angle), sn = std::sin(angle);
+      // The point in the frame of the footprint turned by step i's angle.
+      const Eigen::Vector2d& turn = pose_at_step(&turns, i, make_turn);
+      const double c = turn.x(), sn = turn.y();
       const double x = c * p.x() + sn * p.y(), y = -sn * p.x() + c * p.y();
       if (footprint.covers({x, y})) {
         free_rad = i == 0 ? 0.0 : std::min(horizon_rad, (i - 1) * step_rad);

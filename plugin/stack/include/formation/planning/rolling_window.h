@@ -24,7 +24,10 @@ class RollingWindow {
 
   /// World cell with the smallest indices inside the window.
   const CellIndex& min_cell() const { return min_cell_; }
-  void set_min_cell(const CellIndex& min_cell) { min_cell_ = min_cell; }
+  void set_min_cell(const CellIndex& min_cell) {
+    min_cell_ = min_cell;
+    min_slot_ = {wrap(min_cell.x), wrap(min_cell.y)};
+  }
 
   bool contains(const CellIndex& world_cell) const {
     return world_cell.x >= min_cell_.x && world_cell.y >= min_cell_.y && world_cell.x < min_cell_.x + size_ &&
@@ -32,8 +35,8 @@ class RollingWindow {
   }
   /// Storage slot of a world cell (meaningful only for cells inside the window).
   std::size_t slot(const CellIndex& world_cell) const {
-    return static_cast<std::size_t>(wrap(world_cell.y)) * static_cast<std::size_t>(size_) +
-           static_cast<std::size_t>(wrap(world_cell.x));
+    return static_cast<std::size_t>(wrap_from(world_cell.y, min_cell_.y, min_slot_.y)) * static_cast<std::size_t>(size_) +
+           static_cast<std::size_t>(wrap_from(world_cell.x, min_cell_.x, min_slot_.x));
   }
   /// The world cell of point p [m].
   CellIndex cell_of(const Eigen::Vector2d& p_world_m) const {
@@ -55,10 +58,19 @@ class RollingWindow {
     const int m = v % size_;
     return m < 0 ? m + size_ : m;
   }
+  // wrap(v), counted on from the window's min cell (min, whose wrap is min_slot): the
+  // planners ask for cells inside the window, and this needs no division for them.
+  int wrap_from(int v, int min, int min_slot) const {
+    const int offset = v - min;
+    if (offset < 0 || offset >= size_) return wrap(v);
+    const int m = min_slot + offset;
+    return m >= size_ ? m - size_ : m;
+  }
 
   int size_;
   double resolution_m_;
   CellIndex min_cell_;
+  CellIndex min_slot_;  ///< wrap of min_cell_, per axis
 };
 
 }  // namespace formation
