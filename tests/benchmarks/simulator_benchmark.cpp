@@ -6,7 +6,7 @@
 // radio exchange, scan, a wander rule in the manner of Stage's `wander` controller, and
 // physics. The counter `real_time_factor` is simulated seconds per wall-clock second.
 //
-// BM_DefaultScenario is the README's default experiment run as the harness runs it: the
+// BM_DefaultScenario is the default experiment run as the harness runs it: the
 // formation stack on 3 robots, 10 ms physics, full FCL verification.
 //
 // Run build/bin/simulator_benchmark; figures in RESULTS.md beside this file.

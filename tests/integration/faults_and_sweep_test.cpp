@@ -1,4 +1,4 @@
-// Fault injection and sweeps: each fault does what the README says and leads to the
+// Fault injection and sweeps: each fault does what harness/README.md says and leads to the
 // documented safe behaviour; a sweep's outcomes are those of single runs of the same seeds,
 // whatever the number of threads.
 #include <gtest/gtest.h>

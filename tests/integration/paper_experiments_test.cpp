@@ -7,7 +7,7 @@
 //
 // An observation the stack does not reproduce is a DISABLED_ test here, named for it, so it
 // is listed in every test run, fails when run (--gtest_also_run_disabled_tests) and is to
-// be enabled once the stack shows it; README, "Reproducing the paper", gives the figures.
+// be enabled once the stack shows it; docs/paper-reproduction.md gives the figures.
 #include <map>
 #include <memory>
 

@@ -3,7 +3,7 @@
 // libformationdriver when Player is found; CI compiles it against a stand-in of the
 // Player declarations it uses (tests/player_standin).
 //
-// cfg options: README, "Player driver".
+// cfg options: plugin/driver/README.md.
 #include <libplayercore/playercore.h>
 
 #include <unistd.h>

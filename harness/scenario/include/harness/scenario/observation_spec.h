@@ -19,7 +19,7 @@ struct Zone {
 };
 
 /// The paper's observations a scenario asks to be checked (the scenario file's
-/// `observations:` block; README, "Reproducing the paper"). Every check is optional; the
+/// `observations:` block; docs/paper-reproduction.md). Every check is optional; the
 /// always-on ones (collision-free, goal reached, compute time of a control cycle against
 /// the budget) need no key. Thresholds are the paper's or documented beside the key.
 struct ObservationSpec {
@@ -33,7 +33,7 @@ struct ObservationSpec {
   /// and keep it to the end of the run.
   std::vector<Zone> narrow_zones;
   /// Smooth motion: at most this many reversals of each robot's turning direction per
-  /// minute of motion (README defines the count).
+  /// minute of motion (docs/paper-reproduction.md defines the count).
   std::optional<double> max_turn_reversals_per_min;
   /// A street that is blocked in the world but open in the leader's map: at least one
   /// replan must take the leader's global path off it.

@@ -23,8 +23,8 @@ namespace harness {
 /// How the leader gets its goal force.
 enum class LeaderPlanner { kPlannerReactor, kStraightLine };
 
-/// Everything one run needs, parsed and validated from a scenario file (format: README,
-/// "Scenario files"). Past the loader, the runner trusts it.
+/// Everything one run needs, parsed and validated from a scenario file (format:
+/// harness/scenario/README.md). Past the loader, the runner trusts it.
 struct Scenario {
   std::string name;
   std::string source;  ///< the scenario file

@@ -25,8 +25,8 @@ struct RadioBlackout {
 
 /// The faults a run injects beyond the sensor, localisation and radio noise of the
 /// scenario's models (laser noise, radio latency and loss are those models' levels). Every
-/// draw comes from the run's seed. Defaults inject nothing. Documented in the README,
-/// "Faults".
+/// draw comes from the run's seed. Defaults inject nothing. Documented in harness/README.md,
+/// "Fault options and sweep".
 struct FaultModel {
   /// Probability that a robot's scan of a control cycle is lost, in [0, 1].
   double scan_drop_probability = 0.0;

@@ -19,7 +19,7 @@ struct GoalPose {
 };
 
 /// Everything one `formation` driver block configures, parsed and validated. The options
-/// and their defaults are documented in the README ("Player driver").
+/// and their defaults are documented in plugin/driver/README.md.
 struct DriverOptions {
   /// This robot's name and index in the formation.
   std::string robot_name;
