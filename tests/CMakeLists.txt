@@ -42,6 +42,7 @@ if(FORMATION_BUILD_TESTS)
     unit/control/recent_returns_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)
   formation_test(planning_test
+    unit/planning/blockage_diagnosis_test.cpp
     unit/planning/estar_planner_test.cpp
     unit/planning/dstar_lite_test.cpp
     unit/planning/nearness_diagram_test.cpp

@@ -197,6 +197,7 @@ void print_run_line(const harness::Scenario& scenario, const harness::RunResult&
               result.goal_reached ? "goal reached" : formation::to_string(result.leader_status),
               !result.verified ? "not verified" : result.collision_free ? "collision-free" : result.collision_description.c_str(),
               result.sim_time_s, result.wall_time_s, result.real_time_factor);
+  if (result.leader_blockage) std::printf("planner: %s\n", formation::describe(*result.leader_blockage).c_str());
   if (std::isfinite(result.min_clearance_m)) {
     std::printf("min clearance %.3f m (%s at t = %.1f s), formation error rms %.3f m, final %.3f m\n",
                 result.min_clearance_m, result.min_clearance_robot.c_str(), result.min_clearance_time_s,

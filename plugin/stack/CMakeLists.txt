@@ -18,6 +18,7 @@ add_library(formation_stack SHARED
   src/control/stall_relief.cpp
   src/control/structure_stage.cpp
   src/control/leader_attraction.cpp
+  src/control/plan_blockage.cpp
   src/control/straight_line_attraction.cpp
   src/environment/environment_force.cpp
   src/environment/outlier_filter.cpp
@@ -26,6 +27,7 @@ add_library(formation_stack SHARED
   src/environment/split_and_merge.cpp
   src/maps/load_map.cpp
   src/motion/motion_generator.cpp
+  src/planning/blockage_diagnosis.cpp
   src/planning/dstar_lite.cpp
   src/planning/estar_planner.cpp
   src/planning/global_obstacle_map.cpp

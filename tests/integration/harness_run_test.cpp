@@ -93,5 +93,43 @@ TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   EXPECT_GT(braked.min_clearance_m, 0.0);
 }
 
+// A leader whose map closes the corridor, but for a gap narrower than its planner's
+// inflation, stops at once, and the run says where the way is closed and how wide it is.
+TEST(HarnessRun, AGoalBeyondAClosedGapIsDiagnosedInTheMetrics) {
+  Scenario scenario = load_scenario(kDefault);
+  formation::OccupancyMap& map = scenario.leader_map;
+  const formation::GridGeometry& g = map.geometry;
+  // A wall across the corridor at x = 12 m, two cells thick, with a 0.6 m gap at y = 0.
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const Eigen::Vector2d p = g.centre_of({x, y});
+      if (p.x() > 12.0 && p.x() < 12.0 + 2.0 * g.resolution_m && std::abs(p.y()) > 0.3) {
+        map.cells[g.linear({x, y})] = formation::CellOccupancy::kOccupied;
+      }
+    }
+  }
+  const RunResult r = run_scenario(scenario);
+  EXPECT_EQ(r.leader_status, formation::AttractionStatus::kGoalUnreachable);
+  ASSERT_TRUE(r.leader_blockage);
+  EXPECT_TRUE(r.leader_blockage->blocks_plan);
+  EXPECT_NEAR(r.leader_blockage->where_world_m.x(), 12.05, 0.1);
+  EXPECT_NEAR(r.leader_blockage->where_world_m.y(), 0.0, 0.3);
+  EXPECT_NEAR(r.leader_blockage->gap_width_m, 0.6, g.resolution_m + 1e-9);
+
+  const std::string path = ::testing::TempDir() + "/blocked_metrics.json";
+  write_metrics_json(r, path);
+  const std::string json = file_text(path);
+  EXPECT_NE(json.find("\"planner_blockage\""), std::string::npos);
+  EXPECT_NE(json.find("\"kind\": \"narrow_gap\""), std::string::npos) << json;
+  EXPECT_NE(json.find("the way is closed by a gap"), std::string::npos) << json;
+}
+
+TEST(HarnessRun, ARunThatReachesItsGoalHasNoBlockage) {
+  Scenario scenario = load_scenario(kDefault);
+  scenario.duration_s = 2.0;
+  const RunResult r = run_scenario(scenario);
+  EXPECT_FALSE(r.leader_blockage);
+}
+
 }  // namespace
 }  // namespace harness

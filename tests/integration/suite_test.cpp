@@ -84,7 +84,9 @@ TEST(Suite, SummaryCountsEveryCaseOnceByShapeRobotCountAndMap) {
       ++failures;
       EXPECT_TRUE(std::filesystem::exists(dir + "/cases/" + std::to_string(r.index) + "/scenario.yaml"));
     }
-    if (r.leader_alone_time_s < 0.0) EXPECT_EQ(r.efficiency, -1.0);
+    if (r.leader_alone_time_s < 0.0) {
+      EXPECT_EQ(r.efficiency, -1.0);
+    }
   }
   EXPECT_EQ(summary["failures"].size(), failures);
   // The same seed gives the same cases, whatever the number of threads.

@@ -40,6 +40,13 @@ const char* to_string(RunOutcome outcome) {
   return "unknown";
 }
 
+std::string outcome_detail(const RunResult& result) {
+  if (result.outcome == RunOutcome::kCollision) return result.collision_description;
+  std::string detail = formation::to_string(result.leader_status);
+  if (result.leader_blockage) detail += ": " + formation::describe(*result.leader_blockage);
+  return detail;
+}
+
 RunResult run_scenario(const Scenario& scenario, const std::function<void(double)>& progress) {
   const Clock::time_point wall_start = Clock::now();
   // The scenario's control period drives the controllers, whatever the config file says.
@@ -232,6 +239,10 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
     }
   }
   if (const std::optional<formation::PlanView> plan = leader_cycle.plan()) result.replans = plan->replans;
+  if (result.leader_status == formation::AttractionStatus::kGoalUnreachable ||
+      result.leader_status == formation::AttractionStatus::kStuck) {
+    result.leader_blockage = leader_cycle.attraction()->diagnose_blockage(team.robot(leader).pose().translation_m);
+  }
   if (result.control_cycles > 0) {
     result.formation_error_rms_m = std::sqrt(formation_error_sum_sq / static_cast<double>(result.control_cycles));
   }

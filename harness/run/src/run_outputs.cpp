@@ -56,6 +56,22 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
   j["time_to_goal_s"] = r.goal_reached ? nlohmann::ordered_json(r.time_to_goal_s) : nlohmann::ordered_json(nullptr);
   j["leader_status"] = formation::to_string(r.leader_status);
   j["collision"] = r.collision_description;
+  if (r.leader_blockage) {
+    const formation::PlanBlockage& b = *r.leader_blockage;
+    j["planner_blockage"] = {{"kind", formation::to_string(b.kind)},
+                             {"blocks_plan", b.blocks_plan},
+                             {"from_m", {b.from_world_m.x(), b.from_world_m.y()}},
+                             {"where_m", {b.where_world_m.x(), b.where_world_m.y()}},
+                             {"gap_width_m", b.gap_width_m},
+                             {"clearance_m", b.clearance_m},
+                             {"inflation_radius_m", b.inflation_radius_m},
+                             {"needed_width_m", b.needed_width_m},
+                             {"region_min_m", {b.region_min_world_m.x(), b.region_min_world_m.y()}},
+                             {"region_max_m", {b.region_max_world_m.x(), b.region_max_world_m.y()}},
+                             {"description", formation::describe(b)}};
+  } else {
+    j["planner_blockage"] = nullptr;
+  }
   j["min_clearance_m"] = finite_or_null(r.min_clearance_m);
   j["min_clearance_at"] = {{"robot", r.min_clearance_robot},
                            {"time_s", r.min_clearance_time_s},

@@ -39,8 +39,7 @@ SweepResult run_sweep(const Scenario& scenario, std::uint64_t first_seed, std::s
         SweepRun& r = result.runs[i];
         r.seed = variant.seed;
         r.outcome = run.outcome;
-        r.detail =
-            run.outcome == RunOutcome::kCollision ? run.collision_description : formation::to_string(run.leader_status);
+        r.detail = outcome_detail(run);
         r.min_clearance_m = run.min_clearance_m;
         r.time_to_goal_s = run.goal_reached ? run.time_to_goal_s : -1.0;
         r.sim_time_s = run.sim_time_s;

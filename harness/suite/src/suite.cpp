@@ -44,7 +44,7 @@ SuiteCaseResult run_case(std::uint64_t seed, std::size_t index) {
   r.budget_s = c.scenario.duration_s;
   const RunResult run = run_scenario(c.scenario);
   r.outcome = run.outcome;
-  r.detail = run.outcome == RunOutcome::kCollision ? run.collision_description : formation::to_string(run.leader_status);
+  r.detail = outcome_detail(run);
   r.time_to_goal_s = run.goal_reached ? run.time_to_goal_s : -1.0;
   r.min_clearance_m = run.min_clearance_m;
   const std::vector<double> reversals = turn_reversals_per_minute(

@@ -92,7 +92,9 @@ TEST_F(SweepMerge, TwoShardsEqualOneSweepInEveryCountAndPerSeed) {
     EXPECT_EQ(m.min_clearance_m, whole.runs[k].min_clearance_m) << k;
     EXPECT_EQ(m.time_to_goal_s, w.time_to_goal_s);
     EXPECT_EQ(m.sim_time_s, w.sim_time_s);
-    if (m.outcome != RunOutcome::kSuccess) EXPECT_EQ(m.detail, whole.runs[k].detail);
+    if (m.outcome != RunOutcome::kSuccess) {
+      EXPECT_EQ(m.detail, whole.runs[k].detail);
+    }
   }
   // The merged directory's rows are the one sweep's rows, byte for byte.
   const std::string out = write("merged", merged.result, merged.header);

@@ -21,7 +21,8 @@ GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflatio
       inflated_(prior.geometry(), inflation_radius_m),
       score_(prior.geometry().cell_count(), 0),
       tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))),
-      range_m_(range_m) {
+      range_m_(range_m),
+      inflation_radius_m_(inflation_radius_m) {
   std::vector<CellIndex> ignored;
   const GridGeometry& g = prior.geometry();
   for (int y = 0; y < g.height; ++y) {
@@ -29,6 +30,13 @@ GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflatio
       if (prior.occupied({x, y})) inflated_.set_occupied({x, y}, true, &ignored);
     }
   }
+}
+
+std::vector<std::uint8_t> GlobalObstacleMap::obstacle_mask() const {
+  const GridGeometry& g = geometry();
+  std::vector<std::uint8_t> mask(g.cell_count(), 0);
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = inflated_.occupied(g.from_linear(i)) ? 1 : 0;
+  return mask;
 }
 
 std::vector<CellIndex> GlobalObstacleMap::blocked_cells() const {

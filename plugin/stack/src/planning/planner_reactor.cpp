@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "formation/common/saturation.h"
+#include "formation/planning/blockage_diagnosis.h"
 
 namespace formation {
 
@@ -36,6 +37,15 @@ void PlannerReactor::set_goal(const Eigen::Vector2d& goal_world_m) {
   }
   estar_.set_goal(goal_world_m);
   window_placed_ = false;  // the local goal is chosen once the window is placed
+}
+
+std::optional<PlanBlockage> PlannerReactor::diagnose_blockage(const Eigen::Vector2d& leader_world_m) const {
+  const GridGeometry& g = global_map_.geometry();
+  if (!goal_world_m_ || !g.contains(g.cell_of(*goal_world_m_)) || !g.contains(g.cell_of(leader_world_m))) {
+    return std::nullopt;
+  }
+  return find_plan_blockage(g, global_map_.obstacle_mask(), leader_world_m, *goal_world_m_,
+                            global_map_.inflation_radius_m());
 }
 
 void PlannerReactor::clear_goal() {

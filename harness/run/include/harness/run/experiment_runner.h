@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include "harness/run/run_result.h"
 #include "harness/scenario/scenario.h"
@@ -23,5 +24,8 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
 RunOutcome classify(const RunResult& result);
 /// "success", "graceful_stop", "timeout", "collision".
 const char* to_string(RunOutcome outcome);
+/// A run's outcome in a phrase, for summaries: the first contact of a collision, else the
+/// leader's status, with the planner's blockage when it gave up.
+std::string outcome_detail(const RunResult& result);
 
 }  // namespace harness

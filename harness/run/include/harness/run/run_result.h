@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct RunResult {
   RunOutcome outcome = RunOutcome::kTimeout;
   double time_to_goal_s = -1.0;  ///< -1 when not reached
   formation::AttractionStatus leader_status = formation::AttractionStatus::kNoGoal;
+  /// When the leader's planner gave up (goal unreachable, stuck): where its way is
+  /// narrowest, or the region walled off (metrics.json "planner_blockage").
+  std::optional<formation::PlanBlockage> leader_blockage;
   /// Closest approach of any footprint to a wall or person [m], and where and when.
   double min_clearance_m = 0.0;
   Eigen::Vector2d min_clearance_where_m = Eigen::Vector2d::Zero();

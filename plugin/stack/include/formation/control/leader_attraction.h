@@ -8,6 +8,7 @@
 
 #include "formation/common/laser_scan.h"
 #include "formation/common/robot_state.h"
+#include "formation/control/plan_blockage.h"
 
 namespace formation {
 
@@ -66,6 +67,14 @@ class LeaderAttraction {
 
   /// The plan the source follows, or nullopt for a source that does not plan.
   virtual std::optional<PlanView> plan() const { return std::nullopt; }
+
+  /// For a source that plans and has a goal: where its way from `leader_world_m` (world
+  /// [m]) to the goal is narrowest, or why there is none. Costly (it searches the whole
+  /// map): for when the source has given up. nullopt for a source that does not plan.
+  virtual std::optional<PlanBlockage> diagnose_blockage(const Eigen::Vector2d& leader_world_m) const {
+    (void)leader_world_m;
+    return std::nullopt;
+  }
 };
 
 }  // namespace formation

@@ -30,6 +30,9 @@ class GlobalObstacleMap {
   const GridGeometry& geometry() const { return inflated_.geometry(); }
   bool blocked(const CellIndex& c) const { return inflated_.blocked(c); }
   bool prior_obstacle(const CellIndex& c) const { return prior_.occupied(c); }
+  /// The obstacle cells before inflation (the prior's and the scans'), row-major.
+  std::vector<std::uint8_t> obstacle_mask() const;
+  double inflation_radius_m() const { return inflation_radius_m_; }
 
   /// The cells whose blocked state the prior map sets, to seed a planner.
   std::vector<CellIndex> blocked_cells() const;
@@ -46,6 +49,7 @@ class GlobalObstacleMap {
   std::vector<std::int8_t> score_;
   int tolerance_cells_ = 1;
   double range_m_;
+  double inflation_radius_m_;
 };
 
 }  // namespace formation

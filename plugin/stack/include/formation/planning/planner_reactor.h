@@ -56,6 +56,8 @@ class PlannerReactor final : public LeaderAttraction {
   std::optional<PlanView> plan() const override {
     return PlanView{status_.plan_valid, status_.replans, &status_.global_path};
   }
+  /// On the global map as it is now (the prior and what the scans added), before inflation.
+  std::optional<PlanBlockage> diagnose_blockage(const Eigen::Vector2d& leader_world_m) const override;
 
   const PlannerStatus& status() const { return status_; }
   const GlobalObstacleMap& global_map() const { return global_map_; }
