@@ -59,6 +59,13 @@ if(FORMATION_BUILD_TESTS)
                  integration/verify_recording_test.cpp
                  integration/faults_and_sweep_test.cpp)
   target_link_libraries(harness_run_test PRIVATE harness_run)
+  # The paper's six full runs, each verified twice (bounded and exhaustive): 40 s here, ten
+  # times that under the sanitizers, whose build runs the verifier's random-recordings
+  # equality test (harness_run_test) instead.
+  if(NOT FORMATION_SANITIZE)
+    formation_test(verification_equality_test integration/verification_equality_test.cpp)
+    target_link_libraries(verification_equality_test PRIVATE harness_run)
+  endif()
   formation_test(suite_test integration/suite_test.cpp)
   target_link_libraries(suite_test PRIVATE harness_suite)
   formation_test(observe_test unit/observe/observations_test.cpp)

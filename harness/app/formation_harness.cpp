@@ -253,6 +253,9 @@ int main(int argc, char** argv) {
   run->add_option("--control-period-ms", control_period_ms, "control period, replacing the scenario's [ms]")
       ->check(CLI::PositiveNumber);
   run->add_flag("--no-verify", no_verify, "skip the FCL verification (for speed comparisons)");
+  bool exhaustive = false;
+  run->add_flag("--exhaustive", exhaustive,
+                "verify with every FCL query at every step, none skipped on a bound (slow; confirms a verdict)");
   bool no_report = false;
   run->add_flag("--no-report", no_report, "do not draw report.md and report.html (scripts/make-report)");
   bool write_octomap = false;
@@ -523,6 +526,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (no_verify) scenario.verify = false;
+  scenario.verify_exhaustively = exhaustive;
 
   namespace fs = std::filesystem;
   const fs::path out(out_dir);

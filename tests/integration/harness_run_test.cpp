@@ -51,8 +51,9 @@ TEST(HarnessRun, TheVerifierChecksTheFormationConfigsFootprint) {
   const CollisionWorld walls(scenario.world_map, 1.0);
   std::size_t checked = 0;
   for (const TrajectorySample& sample : r.trajectory) {
-    // The first cycle comes before any measured step; the end, off a cycle, is bounded only.
-    if (sample.time_s < 0.05 || sample.time_s > scenario.duration_s - 1e-9) continue;
+    // The first cycle comes before any measured step; every later record, the run's last
+    // one too, is measured exactly.
+    if (sample.time_s < 0.05) continue;
     EXPECT_NEAR(sample.clearance_m, walls.clearance_m(place({0.8, 0.6}, sample.pose)), 1e-9) << sample.time_s;
     EXPECT_GT(std::abs(sample.clearance_m - walls.clearance_m(place({0.51, 0.50}, sample.pose))), 0.04);
     ++checked;

@@ -94,7 +94,11 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   std::vector<OrientedBox> footprints;
   for (formation::RobotIndex k = 0; k < n; ++k) footprints.push_back(team.footprint(k));
   std::unique_ptr<MotionVerifier> verifier;
-  if (scenario.verify) verifier = std::make_unique<MotionVerifier>(scenario.world_map, footprints, spec.robot_names);
+  if (scenario.verify) {
+    verifier = std::make_unique<MotionVerifier>(
+        scenario.world_map, footprints, spec.robot_names,
+        scenario.verify_exhaustively ? MotionVerifier::Checking::kExhaustive : MotionVerifier::Checking::kBounded);
+  }
 
   RunResult result;
   result.scenario = scenario.name;
@@ -104,6 +108,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   result.map_origin_m = scenario.world_map.geometry.origin_world_m;
   result.seed = scenario.seed;
   result.verified = scenario.verify;
+  result.verified_exhaustively = scenario.verify && scenario.verify_exhaustively;
   result.min_clearance_m = kInfinity;
   result.min_inter_robot_distance_m = kInfinity;
   for (formation::RobotIndex k = 0; k < n; ++k) {
@@ -218,9 +223,9 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       figures.max_w_radps = std::max(figures.max_w_radps, std::abs(robot.velocity().angular_radps));
     }
     if (verifier) {
-      // The step that ends at a control cycle measures every clearance exactly: the
-      // recording shows them.
-      const bool recorded_next = (step + 1) % steps_per_cycle == 0;
+      // The step that ends at a control cycle, and the run's last step, measure every
+      // clearance exactly: the recording shows them.
+      const bool recorded_next = (step + 1) % steps_per_cycle == 0 || step == total_steps;
       verifier->check_step(before, footprints, after_time, scenario.people, recorded_next, &result);
       if (!result.collision_free) stop = true;
     }

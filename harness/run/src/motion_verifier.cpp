@@ -19,8 +19,8 @@ double person_distance_m(const OrientedBox& box, const Eigen::Vector2d& centre, 
 }  // namespace
 
 MotionVerifier::MotionVerifier(const formation::OccupancyMap& map, const std::vector<OrientedBox>& start,
-                               std::vector<std::string> robot_names)
-    : collision_(map, 1.0), names_(std::move(robot_names)) {
+                               std::vector<std::string> robot_names, Checking checking)
+    : collision_(map, 1.0), names_(std::move(robot_names)), exhaustive_(checking == Checking::kExhaustive) {
   const std::size_t n = start.size();
   walls_.resize(n);
   pairs_.resize(n * n);
@@ -54,7 +54,8 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
     walls.moved_since_m += reach[k];
     // The walls' clearance is measured when the bound cannot rule out a contact or a new
     // minimum, or when the recording wants it.
-    const bool measure = exact_clearances || walls.lower_m() <= 0.0 || walls.lower_m() <= figures.min_clearance_m;
+    const bool measure =
+        exhaustive_ || exact_clearances || walls.lower_m() <= 0.0 || walls.lower_m() <= figures.min_clearance_m;
     if (measure) {
       walls = Bound{collision_.clearance_m(after[k]), 0.0};
       ++exact_queries_;
@@ -74,7 +75,7 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
     // The continuous check, only where the clearance before the step does not already
     // prove the motion clear of the walls.
     bool hit = nearest <= 0.0;
-    if (!hit && lower_before <= reach[k] && collision_.sweep(before[k], after[k].T_world_box).collides) {
+    if (!hit && (exhaustive_ || lower_before <= reach[k]) && collision_.sweep(before[k], after[k].T_world_box).collides) {
       // It touched within the step and is clear again at its end (a corner grazing a
       // wall's corner): the clearance over the step was 0.
       hit = true;
@@ -98,7 +99,7 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
       const double pair_reach = reach[a] + reach[b];
       pair.moved_since_m += pair_reach;
       bool hit = false;
-      if (pair.lower_m() <= 0.0 || pair.lower_m() <= result->min_inter_robot_distance_m) {
+      if (exhaustive_ || pair.lower_m() <= 0.0 || pair.lower_m() <= result->min_inter_robot_distance_m) {
         pair = Bound{CollisionWorld::distance_between(after[a], after[b]), 0.0};
         ++exact_queries_;
         result->min_inter_robot_distance_m = std::min(result->min_inter_robot_distance_m, pair.measured_m);
@@ -106,7 +107,7 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
       } else {
         ++skipped_queries_;
       }
-      if (!hit && lower_before <= pair_reach &&
+      if (!hit && (exhaustive_ || lower_before <= pair_reach) &&
           CollisionWorld::sweep_pair(before[a], after[a].T_world_box, before[b], after[b].T_world_box).collides) {
         hit = true;
         result->min_inter_robot_distance_m = 0.0;  // they touched within the step

@@ -50,6 +50,7 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
               {"origin_m", {r.map_origin_m.x(), r.map_origin_m.y()}}};
   j["seed"] = r.seed;
   j["verified"] = r.verified;
+  j["verification"] = !r.verified ? "off" : r.verified_exhaustively ? "exhaustive" : "bounded";
   j["collision_free"] = r.verified ? nlohmann::ordered_json(r.collision_free) : nlohmann::ordered_json(nullptr);
   j["goal_reached"] = r.goal_reached;
   j["outcome"] = to_string(r.outcome);

@@ -22,12 +22,18 @@ namespace harness {
 /// (sweep_reach_m), bounds the clearance from below; while that bound stays above the
 /// run's minimum so far and above zero, the step can neither touch nor set a new
 /// minimum, and the exact query is skipped. Verdicts and minima are those of querying at
-/// every step.
+/// every step: `tests/unit/run/motion_verifier_test.cpp` compares the two on random
+/// recordings, and `Checking::kExhaustive` queries at every step, for a user to confirm.
 class MotionVerifier {
  public:
+  enum class Checking {
+    kBounded,     ///< skip the queries a bound answers (the default)
+    kExhaustive,  ///< every clearance, distance and continuous check at every step
+  };
+
   /// `start` are the robots' footprints at the run's start, `robot_names` their names.
   MotionVerifier(const formation::OccupancyMap& map, const std::vector<OrientedBox>& start,
-                 std::vector<std::string> robot_names);
+                 std::vector<std::string> robot_names, Checking checking = Checking::kBounded);
 
   /// Checks the physics step that moved robot k from `before[k]` to pose `after[k]`,
   /// ending at `time_s` [s] with the people where `people` say at that time; updates the
@@ -54,6 +60,7 @@ class MotionVerifier {
 
   CollisionWorld collision_;
   std::vector<std::string> names_;
+  bool exhaustive_ = false;
   std::vector<Bound> walls_;
   std::vector<Bound> pairs_;  // a * n + b, a < b
   std::vector<double> last_clearance_m_;

@@ -70,6 +70,8 @@ struct RunResult {
   std::uint64_t seed = 0;
   /// False when the run was made without verification: collision_free then claims nothing.
   bool verified = true;
+  /// True when verified with every query at every step (MotionVerifier::kExhaustive).
+  bool verified_exhaustively = false;
   bool collision_free = true;
   bool goal_reached = false;
   RunOutcome outcome = RunOutcome::kTimeout;

@@ -55,6 +55,9 @@ struct Scenario {
   FaultModel faults;
   /// Check clearances and continuous collisions at every physics step.
   bool verify = true;
+  /// Query every clearance, distance and continuous check at every step, skipping none a
+  /// bound answers: slow, for confirming the bounded verification's verdict.
+  bool verify_exhaustively = false;
   /// The paper's observations to check on the run, when the scenario names some.
   std::optional<ObservationSpec> observations;
 };
