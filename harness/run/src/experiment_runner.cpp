@@ -128,6 +128,8 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   const std::size_t total_steps = static_cast<std::size_t>(std::ceil(scenario.duration_s / scenario.physics_step_s));
   std::size_t next_progress = 0;
   bool stop = false;
+  // Where the leader believed it was at its last cycle: where its planner planned from.
+  Eigen::Vector2d leader_estimate_m = scenario.T_world_leader_start.translation_m;
 
   for (std::size_t step = 0; step <= total_steps && !stop; ++step) {
     const double now = static_cast<double>(step) * scenario.physics_step_s;
@@ -163,6 +165,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
         if (!faults.drop_scan()) delivered_scans[k] = std::move(scan);
         input.now_s = now;
         input.own = estimates[k];
+        if (k == leader) leader_estimate_m = estimates[k].T_world_robot.translation_m;
         input.T_odom_robot = team.odometry(k);
         input.scan = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
         input.team = team.received_by(k);
@@ -246,7 +249,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   if (const std::optional<formation::PlanView> plan = leader_cycle.plan()) result.replans = plan->replans;
   if (result.leader_status == formation::AttractionStatus::kGoalUnreachable ||
       result.leader_status == formation::AttractionStatus::kStuck) {
-    result.leader_blockage = leader_cycle.attraction()->diagnose_blockage(team.robot(leader).pose().translation_m);
+    result.leader_blockage = leader_cycle.attraction()->diagnose_blockage(leader_estimate_m);
   }
   if (result.control_cycles > 0) {
     result.formation_error_rms_m = std::sqrt(formation_error_sum_sq / static_cast<double>(result.control_cycles));
