@@ -70,17 +70,17 @@ TEST(ClosedLoop, TriangleSqueezesThroughANarrowCorridor) { expect_squeeze(run(1.
 
 // Giving way judged along the leader's heading (controller.governor.give_way.enabled) holds the right
 // follower behind the left one until they are 1.5 m apart side by side, so in this ideal
-// loop the shape is still 0.32 m off when the leader reaches the goal, 10 m past the
-// narrowing. Judged along each follower's own heading this passed, and the narrow passage
+// loop the shape is still 0.31 m off (re-measured 2026-12-18) when the leader reaches the
+// goal, 10 m past the narrowing. Judged along each follower's own heading this passed, and the narrow passage
 // had 19 collisions in 300 seeds (along the leader's, 4 in 1000: docs/results/2026-12-17-
 // robustness-sweeps.md). The harness's default experiment, the same corridor with the robots' dynamics,
 // ends 0.10 m off.
 TEST(ClosedLoop, DISABLED_TriangleRecoversItsShapeAfterANarrowCorridor) { expect_recovery(run(1.6), 1.6); }
 
 // 1.2 m, 0.35 m to spare each side of a footprint: with the segment-end repulsion
-// (environment.endpoint_repulsion) a follower's centre comes within 0.30 m of a wall, inside
+// (environment.endpoint_repulsion) a follower's centre comes within 0.31 m of a wall, inside
 // the footprint's 0.36 m circumradius though clear of its 0.25 m half width, and the shape
-// error at the goal is 0.26 m. Before it, with a 0.3 m zone margin, this passed, and the
+// error at the goal is 0.30 m (re-measured 2026-12-18). Before it, with a 0.3 m zone margin, this passed, and the
 // harness's three corridors had 67 collisions in 100 seeds (docs/results/2026-12-17-robustness-sweeps.md).
 TEST(ClosedLoop, DISABLED_TriangleSqueezesThroughATwelveDecimetreCorridorAndRecoversItsShape) {
   const RunSummary summary = run(1.2);

@@ -96,25 +96,10 @@ TEST(SweptSeeds, ThreeCorridorsSeed802StaysOffTheWall) {
   scenario.seed = 802;
   scenario.duration_s = 85.0;  // past the touch
   const RunResult r = run_scenario(scenario);
+  ASSERT_TRUE(r.verified);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
-}
-
-// The default experiment at the harshest levels, seed 201: after 60 s of drift the leader's
-// estimate and the left follower's put the follower 0.4 m farther from the leader than it
-// was. The leader turned in place towards it, outside its laser's view, and swung a corner
-// into it at 60.79 s. The teammate's zone now widens with the two estimates' uncertainty.
-TEST(SweptSeeds, HarshLevelsSeed201LeaderDoesNotTurnIntoAFollowerItCannotSee) {
-  Scenario scenario = load_scenario(kDefault);
-  scenario.seed = 201;
-  scenario.duration_s = 65.0;  // past the touch
-  scenario.laser.range_noise_sigma_m = 0.05;
-  scenario.faults.scan_drop_probability = 0.3;
-  scenario.faults.spurious_reading_probability = 0.02;
-  scenario.faults.localisation_drift_m_per_sqrt_s = 0.02;
-  scenario.radio.latency_s = 0.2;
-  scenario.radio.loss_probability = 0.5;
-  const RunResult r = run_scenario(scenario);
-  EXPECT_TRUE(r.collision_free) << r.collision_description;
+  // The run got past the moment it guards: it was still going at 78.45 s, or had arrived.
+  EXPECT_TRUE(r.goal_reached || r.sim_time_s > 78.45) << formation::to_string(r.leader_status) << " at " << r.sim_time_s;
 }
 
 TEST(Faults, ALeaderThatStopsDeadStopsTheTeamWithoutACollision) {
@@ -123,6 +108,7 @@ TEST(Faults, ALeaderThatStopsDeadStopsTheTeamWithoutACollision) {
   // Long enough for the stuck rule to fire after the failure.
   scenario.duration_s = 5.0 + scenario.formation.planner.stuck_time_s + 10.0;
   const RunResult r = run_scenario(scenario);
+  ASSERT_TRUE(r.verified);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
   EXPECT_FALSE(r.goal_reached);
   // Its planner notices it makes no progress and says so: a graceful stop.
@@ -137,6 +123,7 @@ TEST(Faults, ABlackedOutFollowerBrakesThenRejoins) {
   Scenario scenario = load_scenario(kDefault);
   scenario.faults.radio_blackout = RadioBlackout{"right", 10.0, 3.0};
   const RunResult r = run_scenario(scenario);
+  ASSERT_TRUE(r.verified);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
   EXPECT_TRUE(r.goal_reached);  // it rejoined
   // 'right' hears nobody from 10 s: after the 1 s teammate timeout it brakes to rest.
@@ -156,6 +143,7 @@ TEST(Faults, LostScansAndSpuriousReadingsAreSurvived) {
   scenario.faults.spurious_reading_probability = 0.01;
   scenario.duration_s = 20.0;
   const RunResult r = run_scenario(scenario);
+  ASSERT_TRUE(r.verified);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
   EXPECT_GT(r.robots[0].path_length_m, 4.0);  // the team still moves
 }

@@ -28,6 +28,7 @@ std::string file_text(const std::string& path) {
 TEST(HarnessRun, DefaultScenarioIsCollisionFreeAndReachesTheGoal) {
   const Scenario scenario = load_scenario(kDefault);
   const RunResult r = run_scenario(scenario);
+  ASSERT_TRUE(r.verified);
   EXPECT_TRUE(r.collision_free) << r.collision_description;
   EXPECT_TRUE(r.goal_reached) << formation::to_string(r.leader_status);
   EXPECT_GT(r.min_clearance_m, 0.0);
@@ -90,6 +91,7 @@ TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   // With the limit, the leader's own scan stops it short of the wall.
   scenario.formation.controller.governor.braking_limit.enabled = true;
   const RunResult braked = run_scenario(scenario);
+  ASSERT_TRUE(braked.verified);
   EXPECT_TRUE(braked.collision_free) << braked.collision_description;
   EXPECT_GT(braked.min_clearance_m, 0.0);
 }

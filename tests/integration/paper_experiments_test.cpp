@@ -60,11 +60,24 @@ TEST(ThreeCorridors, DeformsInsideTheNarrowing) {
   EXPECT_TRUE(holds("three_corridors", "deformed_in:narrowing of corridor 2"));
 }
 TEST(ThreeCorridors, TakesItsShapeBackAfterTheNarrowing) { EXPECT_TRUE(holds("three_corridors", "recovers_shape")); }
+// Not shown (re-measured 2026-12-18): 36.6 turn reversals per minute for the worst robot,
+// against at most 12.
 TEST(ThreeCorridors, DISABLED_TurnsSmoothly) { EXPECT_TRUE(holds("three_corridors", "smooth_motion")); }
 
 // Campus: the blocked street makes the leader replan; no collision on the way.
 TEST(Campus, ReplansAroundTheBlockedStreet) { EXPECT_TRUE(holds("campus", "replans_around:blocked main street")); }
 TEST(Campus, IsCollisionFreeWithPeopleAbout) { EXPECT_TRUE(holds("campus", "collision_free")); }
+// The shortened run ends on the detour: the leader has left the blocked main street (y =
+// 50 m) southwards through a passage and is still driving when the run's time is up.
+TEST(Campus, TakesTheDetourAndDrivesOnToTheEnd) {
+  const ObservedRun& run = observed("campus");
+  EXPECT_EQ(run.result.outcome, RunOutcome::kTimeout);
+  EXPECT_EQ(run.result.leader_status, formation::AttractionStatus::kDriving);
+  EXPECT_GE(run.result.sim_time_s, run.scenario.duration_s);
+  const TrajectorySample& last = run.result.trajectory[run.result.trajectory.size() - run.result.robots.size()];
+  ASSERT_EQ(last.robot, run.scenario.formation.formation.leader);
+  EXPECT_LT(last.pose.translation_m.y(), 35.0) << last.pose.translation_m.transpose();
+}
 
 // Narrow passage, as with the real robots.
 TEST(NarrowPassage, IsCollisionFree) { EXPECT_TRUE(holds("narrow_passage", "collision_free")); }
@@ -75,12 +88,18 @@ TEST(NarrowPassage, AngularPerturbationsConcentrateInTheZone) {
   EXPECT_TRUE(holds("narrow_passage", "perturbations_in:narrow zone"));
 }
 TEST(NarrowPassage, ReachesTheGoal) { EXPECT_TRUE(holds("narrow_passage", "goal_reached")); }
+// Not shown (2026-12-18): the followers move off in the first cycle; they start 0.85 m from
+// the walls, inside the 1.5 m security distance, so the walls' forces move them first.
 TEST(NarrowPassage, DISABLED_FollowersStayStillAtTheStart) { EXPECT_TRUE(holds("narrow_passage", "still_at_start")); }
 TEST(NarrowPassage, RobotsPassOneAtATime) { EXPECT_TRUE(holds("narrow_passage", "one_at_a_time:narrow zone")); }
+// Not shown (2026-12-18): the follower entering second is 2.4 times faster inside than
+// before it, where it was giving way at the funnel.
 TEST(NarrowPassage, DISABLED_SecondFollowerSlowsAndTheLeaderToo) {
   EXPECT_TRUE(holds("narrow_passage", "second_follower_slows"));
   EXPECT_TRUE(holds("narrow_passage", "slow_down_reaches_leader"));
 }
+// Not shown in the shortened run (2026-12-18): 0.25 m off at its end (17 % of the rest
+// spacing, against 10 %); the full run's shape is back 14 s after the passage.
 TEST(NarrowPassage, DISABLED_TakesItsShapeBack) { EXPECT_TRUE(holds("narrow_passage", "recovers_shape")); }
 
 }  // namespace
