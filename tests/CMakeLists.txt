@@ -74,6 +74,16 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(paper_experiments_test PRIVATE harness_observe)
   formation_test(driver_test unit/driver/driver_test.cpp)
   target_link_libraries(driver_test PRIVATE formation_driver_core)
+  # The Player adapter itself, against the Player double, where Player is not installed
+  # (with Player, the adapter links against the real libplayercore instead).
+  get_property(player_found GLOBAL PROPERTY FORMATION_PLAYERCORE_FOUND)
+  if(NOT player_found)
+    find_package(Threads REQUIRED)
+    formation_test(driver_adapter_test unit/driver/driver_adapter_test.cpp player_standin/player_double.cpp
+                   ${PROJECT_SOURCE_DIR}/plugin/driver/player/formation_driver.cc)
+    target_include_directories(driver_adapter_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/player_standin)
+    target_link_libraries(driver_adapter_test PRIVATE formation_driver_core Threads::Threads)
+  endif()
   formation_test(closed_loop_test
     integration/closed_loop_test.cpp
     integration/leader_navigation_test.cpp)

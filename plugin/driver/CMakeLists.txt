@@ -17,7 +17,7 @@ if(PLAYERCORE_FOUND)
   install(TARGETS formationdriver LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 else()
   message(STATUS "Player driver: skipped, pkg-config finds no playercore (Player 3.x); "
-                 "set PKG_CONFIG_PATH to its lib/pkgconfig folder to build it (README, 'Player driver')")
+                 "set PKG_CONFIG_PATH to its lib/pkgconfig folder to build it (plugin/driver/README.md)")
 endif()
 if(PLAYERC_FOUND)
   add_executable(formation-goal client/formation_goal.cc)
@@ -28,10 +28,6 @@ elseif(PLAYERCORE_FOUND)
   message(STATUS "Player driver: goal client skipped, pkg-config finds no playerc")
 endif()
 
-# Without Player, the adapter still compiles, against the test stand-in of the Player
-# declarations it uses, so it cannot rot unseen. Compiled, never linked.
-if(FORMATION_BUILD_TESTS AND NOT PLAYERCORE_FOUND)
-  add_library(formationdriver_standin_compile OBJECT player/formation_driver.cc)
-  target_include_directories(formationdriver_standin_compile PRIVATE ${PROJECT_SOURCE_DIR}/tests/player_standin)
-  target_link_libraries(formationdriver_standin_compile PRIVATE formation_driver_core)
-endif()
+# Without Player, tests/ builds the adapter against the Player double (tests/player_standin)
+# and runs it (driver_adapter_test).
+set_property(GLOBAL PROPERTY FORMATION_PLAYERCORE_FOUND ${PLAYERCORE_FOUND})

@@ -1,12 +1,16 @@
 // A stand-in for the handful of Player 3.x declarations the formation driver's adapter
 // (plugin/driver/player/formation_driver.cc) uses, written from Player's documented
 // interface (libplayercore's Driver, ThreadedDriver, Device, ConfigFile, Message; the
-// position2d, laser and planner interfaces). It exists so CI, which has no Player,
-// compiles the adapter and so notices when it rots. It declares only; nothing links
-// against it. Values of codes and subtypes are Player's.
+// position2d, laser and planner interfaces). CI, which has no Player, compiles the adapter
+// against it, and tests/player_standin/player_double.cpp defines it as a small behavioural
+// double of Player's driver core, so CTest runs the adapter (driver_adapter_test.cpp).
+// Public declarations are Player's; private members are the double's own. Values of codes
+// and subtypes are Player's. scripts/check-player-standin compares it with a Player install.
 #pragma once
 
 #include <pthread.h>
+
+#include <vector>
 
 #include <cstddef>
 #include <cstdint>
@@ -128,10 +132,15 @@ class QueuePointer {
 
 class Message {
  public:
+  Message(const struct player_msghdr& Header, void* data, bool copy = true);
   static bool MatchMessage(player_msghdr_t* hdr, int type, int subtype, player_devaddr_t addr);
   player_msghdr_t* GetHeader();
   void* GetPayload();
   ~Message();
+
+ private:
+  player_msghdr_t header_;
+  std::vector<unsigned char> payload_;
 };
 
 class ConfigFile {
@@ -180,6 +189,8 @@ class Driver {
   virtual void Publish(player_msghdr_t* hdr, void* src, bool copy = true);
   virtual int ProcessMessage(QueuePointer& resp_queue, player_msghdr* hdr, void* data);
   void ProcessMessages();
+  virtual int Setup();
+  virtual int Shutdown();
   QueuePointer InQueue;
   player_devaddr_t device_addr;
 };
@@ -188,11 +199,18 @@ class ThreadedDriver : public Driver {
  public:
   ThreadedDriver(ConfigFile* cf, int section, bool overwrite_cmds = true,
                  size_t queue_maxlen = PLAYER_MSGQUEUE_DEFAULT_MAXLEN);
+  int Setup() override;
+  int Shutdown() override;
   virtual int MainSetup();
   virtual void MainQuit();
 
  private:
   virtual void Main() = 0;
+  static void* DummyMain(void* driver);
+  static void DummyMainQuit(void* driver);
+  pthread_t driverthread{};
+  bool running_ = false;
+  bool SetupSuccessful = false;
 };
 
 typedef Driver* (*DriverInitFn)(ConfigFile* cf, int section);
