@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <thread>
 #include <tuple>
@@ -316,7 +318,52 @@ int main(int argc, char** argv) {
       "verify", "re-check a recorded run (trajectory.csv) against its scenario's map, independently of the run");
   std::string run_dir;
   verify->add_option("dir", run_dir, "a directory written by 'run'")->required();
+  bool verify_exhaustive = false;
+  verify->add_flag("--exhaustive", verify_exhaustive,
+                   "make the run again from its scenario and seed with every FCL query at every step, and compare "
+                   "its verdict and minima with the recorded ones (slow)");
   CLI11_PARSE(app, argc, argv);
+
+  if (verify->parsed() && verify_exhaustive) {
+    namespace fs = std::filesystem;
+    try {
+      const harness::RecordedRun recorded = harness::read_metrics_json((fs::path(run_dir) / "metrics.json").string());
+      harness::Scenario scenario = harness::load_scenario(recorded.scenario_file);
+      scenario.seed = recorded.seed;
+      scenario.verify_exhaustively = true;
+      const harness::RunResult again = harness::run_scenario(scenario);
+      // Only the same run can confirm a verdict: its recording must be the recorded one.
+      const fs::path remade = fs::temp_directory_path() / ("formation-verify-" + std::to_string(::getpid()) + ".csv");
+      harness::write_trajectory_csv(again, scenario.formation.formation.robot_names, remade.string());
+      const auto file_text = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+      };
+      const bool same_run = file_text(remade) == file_text(fs::path(run_dir) / "trajectory.csv");
+      fs::remove(remade);
+      if (!same_run) {
+        std::cerr << "formation-harness: " << run_dir << ": the scenario and seed give another trajectory than the "
+                  << "recorded one (made with command-line options, or the files changed): nothing to compare\n";
+        return 2;
+      }
+      const bool agree = again.collision_free == recorded.collision_free &&
+                         again.collision_description == recorded.collision &&
+                         again.min_clearance_m == recorded.min_clearance_m &&
+                         again.min_inter_robot_distance_m == recorded.min_inter_robot_distance_m;
+      std::printf("%s: made again with exhaustive verification: the same trajectory; %s; %s, min clearance %.6f m, "
+                  "min distance between robots %.6f m\n",
+                  run_dir.c_str(), agree ? "verdict and minima agree with the recorded ones" : "verdict or minima DIFFER",
+                  again.collision_free ? "collision-free" : again.collision_description.c_str(), again.min_clearance_m,
+                  again.min_inter_robot_distance_m);
+      return agree && again.collision_free ? 0 : 1;
+    } catch (const formation::ConfigError& error) {
+      std::cerr << "formation-harness: " << error.what() << "\n";
+      return 2;
+    } catch (const std::exception& error) {
+      std::cerr << "formation-harness: " << error.what() << "\n";
+      return 2;
+    }
+  }
 
   if (verify->parsed()) {
     namespace fs = std::filesystem;

@@ -60,6 +60,15 @@ expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/fast"
 # verify re-checks the recording: 0 when collision-free, 2 without a recording.
 expect_exit(0 "${HARNESS}" verify "${WORK_DIR}/run")
 expect_exit(2 "${HARNESS}" verify "${WORK_DIR}/nothing-here")
+# verify --exhaustive makes the run again with every FCL query at every step: 0 when its
+# verdict and minima agree with the recorded ones; 2 when the scenario and seed no longer
+# give the recorded trajectory (here: a run made with a command-line override).
+expect_exit(0 "${HARNESS}" verify "${WORK_DIR}/run" --exhaustive)
+expect_exit(0 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/dropped" --scan-drop 0.3 --no-report)
+expect_exit(2 "${HARNESS}" verify "${WORK_DIR}/dropped" --exhaustive)
+if(NOT last_stderr MATCHES "another trajectory")
+  message(FATAL_ERROR "verify --exhaustive does not say the run cannot be made again: ${last_stderr}")
+endif()
 
 # sweep: a short sweep writes its summary, plots and one row per seed, exits 0 without
 # collisions, and refuses bad fault options and an existing summary.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -121,6 +122,18 @@ RecordedRun read_metrics_json(const std::string& path) {
   }
   run.scenario_file = j["scenario_file"].get<std::string>();
   run.collision_free = j["collision_free"].is_boolean() && j["collision_free"].get<bool>();
+  try {
+    if (j.contains("seed")) run.seed = j["seed"].get<std::uint64_t>();
+    if (j.contains("collision") && j["collision"].is_string()) run.collision = j["collision"].get<std::string>();
+    const auto distance = [&](const char* key) {
+      if (!j.contains(key) || j[key].is_null()) return std::numeric_limits<double>::infinity();
+      return j[key].get<double>();
+    };
+    run.min_clearance_m = distance("min_clearance_m");
+    run.min_inter_robot_distance_m = distance("min_inter_robot_distance_m");
+  } catch (const nlohmann::json::exception& e) {
+    throw formation::ConfigError(path, "<json>", std::string("a field has the wrong type: ") + e.what());
+  }
   return run;
 }
 

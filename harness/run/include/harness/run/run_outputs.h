@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "harness/run/run_result.h"
@@ -28,7 +29,12 @@ void write_metrics_json(const RunResult& result, const std::string& path);
 /// is missing or malformed.
 struct RecordedRun {
   std::string scenario_file;
+  std::uint64_t seed = 1;
   bool collision_free = false;
+  std::string collision;  ///< the first contact, empty when none
+  /// Closest approaches [m]; +infinity where metrics.json has null (none measured).
+  double min_clearance_m = 0.0;
+  double min_inter_robot_distance_m = 0.0;
 };
 RecordedRun read_metrics_json(const std::string& path);
 
