@@ -7,7 +7,11 @@
 // physics. The counter `real_time_factor` is simulated seconds per wall-clock second.
 //
 // BM_DefaultScenario is the default experiment run as the harness runs it: the
-// formation stack on 3 robots, 10 ms physics, full FCL verification.
+// formation stack on 3 robots, 10 ms physics, full FCL verification. BM_PaperExperiment
+// runs each of the paper's three experiments the same way, in full. BM_FormationScaling
+// runs wedges of N robots, 1.5 m apart, for 120 s towards a goal 50 m off across open
+// ground (80 m x 80 m at 0.1 m), with the same stack and verification;
+// `us_per_robot_cycle` is wall time per robot and control cycle.
 //
 // Run build/bin/simulator_benchmark; figures in RESULTS.md beside this file.
 #include <benchmark/benchmark.h>
@@ -18,6 +22,7 @@
 #include "formation/maps/load_map.h"
 #include "harness/run/experiment_runner.h"
 #include "harness/scenario/load_scenario.h"
+#include "harness/scenario/quick_scenario.h"
 #include "harness/sim/grid_world.h"
 #include "harness/sim/simulated_team.h"
 
@@ -117,12 +122,68 @@ void BM_DefaultScenario(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
 
+const char* const kPaperExperiments[] = {"three_corridors/three_corridors", "campus/campus",
+                                         "narrow_passage/narrow_passage"};
+
+void BM_PaperExperiment(benchmark::State& state) {
+  const std::string name = kPaperExperiments[state.range(0)];
+  const Scenario scenario = load_scenario(kSource + "/maps/" + name + ".scenario.yaml");
+  state.SetLabel(name.substr(name.find('/') + 1));
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const RunResult result = run_scenario(scenario);
+    sim_s += result.sim_time_s;
+    benchmark::DoNotOptimize(result.min_clearance_m);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+}
+
+// 80 m x 80 m of free ground at 0.1 m, walled round.
+formation::OccupancyMap open_ground() {
+  formation::OccupancyMap map;
+  map.source = map.image_path = "<open ground>";
+  map.geometry.resolution_m = 0.1;
+  map.geometry.width = map.geometry.height = 800;
+  map.cells.assign(map.geometry.cell_count(), formation::CellOccupancy::kFree);
+  for (int k = 0; k < 800; ++k) {
+    for (const formation::CellIndex c : {formation::CellIndex{k, 0}, formation::CellIndex{k, 799},
+                                         formation::CellIndex{0, k}, formation::CellIndex{799, k}}) {
+      map.cells[map.geometry.linear(c)] = formation::CellOccupancy::kOccupied;
+    }
+  }
+  return map;
+}
+
+void BM_FormationScaling(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  Scenario scenario = load_scenario(kSource + "/maps/demo/narrowing_corridor.scenario.yaml");
+  scenario.world_map = scenario.leader_map = open_ground();
+  scenario.formation = quick_formation(QuickShape::kWedge, robots, 1.5);
+  scenario.T_world_leader_start = formation::Pose2{{15.0, 40.0}, 0.0};
+  scenario.goal_world_m = {65.0, 40.0};
+  scenario.duration_s = 120.0;
+  double sim_s = 0.0, wall_s = 0.0, robot_cycles = 0.0;
+  for (auto _ : state) {
+    const RunResult result = run_scenario(scenario);
+    if (!result.collision_free) state.SkipWithError(result.collision_description.c_str());
+    sim_s += result.sim_time_s;
+    wall_s += result.wall_time_s;
+    robot_cycles += static_cast<double>(robots) * static_cast<double>(result.control_cycles);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  state.counters["us_per_robot_cycle"] = 1e6 * wall_s / std::max(1.0, robot_cycles);
+}
+
 constexpr int kRepetitions = 5;
 BENCHMARK(BM_CaveScan)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WanderingTeam)->Arg(3)->Arg(10)->Arg(100)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DefaultScenario)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+BENCHMARK(BM_PaperExperiment)->DenseRange(0, 2)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_FormationScaling)->Arg(3)->Arg(5)->Arg(10)->Arg(30)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace harness
