@@ -159,8 +159,9 @@ void BM_FormationScaling(benchmark::State& state) {
   Scenario scenario = load_scenario(kSource + "/maps/demo/narrowing_corridor.scenario.yaml");
   scenario.world_map = scenario.leader_map = open_ground();
   scenario.formation = quick_formation(QuickShape::kWedge, robots, 1.5);
-  scenario.T_world_leader_start = formation::Pose2{{15.0, 40.0}, 0.0};
-  scenario.goal_world_m = {65.0, 40.0};
+  // The 30-robot wedge reaches 16 m behind its leader and 22 m to each side.
+  scenario.T_world_leader_start = formation::Pose2{{25.0, 40.0}, 0.0};
+  scenario.goal_world_m = {75.0, 40.0};
   scenario.duration_s = 120.0;
   double sim_s = 0.0, wall_s = 0.0, robot_cycles = 0.0;
   for (auto _ : state) {
