@@ -111,8 +111,8 @@ void BM_CaveScan(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * poses.size()));
 }
 
-void BM_DefaultScenario(benchmark::State& state) {
-  const Scenario scenario = load_scenario(kSource + "/maps/demo/narrowing_corridor.scenario.yaml");
+// Runs `scenario` once per iteration; the counter is simulated seconds per wall second.
+void run_each_iteration(benchmark::State& state, const Scenario& scenario) {
   double sim_s = 0.0;
   for (auto _ : state) {
     const RunResult result = run_scenario(scenario);
@@ -122,20 +122,17 @@ void BM_DefaultScenario(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
 
+void BM_DefaultScenario(benchmark::State& state) {
+  run_each_iteration(state, load_scenario(kSource + "/maps/demo/narrowing_corridor.scenario.yaml"));
+}
+
 const char* const kPaperExperiments[] = {"three_corridors/three_corridors", "campus/campus",
                                          "narrow_passage/narrow_passage"};
 
 void BM_PaperExperiment(benchmark::State& state) {
   const std::string name = kPaperExperiments[state.range(0)];
-  const Scenario scenario = load_scenario(kSource + "/maps/" + name + ".scenario.yaml");
   state.SetLabel(name.substr(name.find('/') + 1));
-  double sim_s = 0.0;
-  for (auto _ : state) {
-    const RunResult result = run_scenario(scenario);
-    sim_s += result.sim_time_s;
-    benchmark::DoNotOptimize(result.min_clearance_m);
-  }
-  state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  run_each_iteration(state, load_scenario(kSource + "/maps/" + name + ".scenario.yaml"));
 }
 
 // 80 m x 80 m of free ground at 0.1 m, walled round.

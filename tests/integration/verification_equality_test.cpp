@@ -7,6 +7,7 @@
 
 #include "harness/run/experiment_runner.h"
 #include "harness/scenario/load_scenario.h"
+#include "same_verdict.h"
 
 namespace harness {
 namespace {
@@ -19,18 +20,8 @@ TEST_P(PaperRun, BoundedVerificationEqualsExhaustive) {
   scenario.verify_exhaustively = true;
   const RunResult exhaustive = run_scenario(scenario);
   ASSERT_TRUE(bounded.verified && exhaustive.verified_exhaustively);
-  EXPECT_EQ(bounded.collision_free, exhaustive.collision_free);
-  EXPECT_EQ(bounded.collision_description, exhaustive.collision_description);
+  testing::expect_same_verdict_and_minima(bounded, exhaustive);
   EXPECT_EQ(bounded.outcome, exhaustive.outcome);
-  EXPECT_EQ(bounded.min_clearance_m, exhaustive.min_clearance_m);
-  EXPECT_EQ(bounded.min_clearance_time_s, exhaustive.min_clearance_time_s);
-  EXPECT_EQ(bounded.min_clearance_robot, exhaustive.min_clearance_robot);
-  EXPECT_EQ(bounded.min_clearance_where_m, exhaustive.min_clearance_where_m);
-  EXPECT_EQ(bounded.min_inter_robot_distance_m, exhaustive.min_inter_robot_distance_m);
-  ASSERT_EQ(bounded.robots.size(), exhaustive.robots.size());
-  for (std::size_t k = 0; k < bounded.robots.size(); ++k) {
-    EXPECT_EQ(bounded.robots[k].min_clearance_m, exhaustive.robots[k].min_clearance_m) << k;
-  }
   // The recordings' clearances are measured exactly either way, so the files are equal.
   ASSERT_EQ(bounded.trajectory.size(), exhaustive.trajectory.size());
   std::size_t differing = 0;

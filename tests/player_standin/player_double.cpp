@@ -219,6 +219,23 @@ void deliver(const player_devaddr_t& addr, uint8_t type, uint8_t subtype, const 
   world().queue.push_back(std::move(q));
 }
 
+namespace {
+// A data message stamped `timestamp_s`, with the ranges its scan points to.
+void queue_data(const player_devaddr_t& addr, uint8_t subtype, const void* payload, std::size_t size,
+                double timestamp_s, const std::vector<float>& ranges) {
+  Queued q;
+  q.header.addr = addr;
+  q.header.type = PLAYER_MSGTYPE_DATA;
+  q.header.subtype = subtype;
+  q.header.size = static_cast<uint32_t>(size);
+  q.header.timestamp = timestamp_s;
+  q.payload.assign(static_cast<const unsigned char*>(payload), static_cast<const unsigned char*>(payload) + size);
+  q.ranges = ranges;
+  std::lock_guard<std::mutex> lock(world().mutex);
+  world().queue.push_back(std::move(q));
+}
+}  // namespace
+
 void deliver_scan(const player_devaddr_t& addr, const std::vector<float>& ranges, double min_angle_rad,
                   double resolution_rad, double max_range_m, double timestamp_s) {
   player_laser_data_t scan{};
@@ -227,16 +244,7 @@ void deliver_scan(const player_devaddr_t& addr, const std::vector<float>& ranges
   scan.max_angle = static_cast<float>(min_angle_rad + resolution_rad * (ranges.size() - 1));
   scan.max_range = static_cast<float>(max_range_m);
   scan.ranges_count = static_cast<uint32_t>(ranges.size());
-  Queued q;
-  q.header.addr = addr;
-  q.header.type = PLAYER_MSGTYPE_DATA;
-  q.header.subtype = PLAYER_LASER_DATA_SCAN;
-  q.header.size = sizeof scan;
-  q.header.timestamp = timestamp_s;
-  q.payload.assign(reinterpret_cast<unsigned char*>(&scan), reinterpret_cast<unsigned char*>(&scan) + sizeof scan);
-  q.ranges = ranges;
-  std::lock_guard<std::mutex> lock(world().mutex);
-  world().queue.push_back(std::move(q));
+  queue_data(addr, PLAYER_LASER_DATA_SCAN, &scan, sizeof scan, timestamp_s, ranges);
 }
 
 void deliver_state(const player_devaddr_t& addr, const player_pose2d_t& pose, const player_pose2d_t& velocity,
@@ -244,15 +252,7 @@ void deliver_state(const player_devaddr_t& addr, const player_pose2d_t& pose, co
   player_position2d_data_t state{};
   state.pos = pose;
   state.vel = velocity;
-  Queued q;
-  q.header.addr = addr;
-  q.header.type = PLAYER_MSGTYPE_DATA;
-  q.header.subtype = PLAYER_POSITION2D_DATA_STATE;
-  q.header.size = sizeof state;
-  q.header.timestamp = timestamp_s;
-  q.payload.assign(reinterpret_cast<unsigned char*>(&state), reinterpret_cast<unsigned char*>(&state) + sizeof state);
-  std::lock_guard<std::mutex> lock(world().mutex);
-  world().queue.push_back(std::move(q));
+  queue_data(addr, PLAYER_POSITION2D_DATA_STATE, &state, sizeof state, timestamp_s, {});
 }
 
 bool queue_empty() {

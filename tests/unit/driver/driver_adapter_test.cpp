@@ -117,6 +117,15 @@ class Cycles {
   bool leader_;
 };
 
+// A driver for `robot` with all its devices, its thread started and MainSetup done.
+Driver* start_driver(const std::string& robot, bool planner) {
+  write_block(robot, planner);
+  add_devices();
+  Driver* driver = make_driver();
+  if (!driver || driver->Setup() != 0 || !pd::wait_for([] { return pd::main_setup_result().has_value(); })) return nullptr;
+  return driver;
+}
+
 std::vector<pd::Recorded> velocity_commands() {
   std::vector<pd::Recorded> out;
   for (const pd::Recorded& r : pd::sent_to(kOutput)) {
@@ -181,11 +190,8 @@ TEST(DriverAdapter, SetupFailsWhenARequiredDeviceCannotBeFound) {
 }
 
 TEST(DriverAdapter, SubscribesAsksTheLaserItsGeometryAndPassesCommandsThroughWhileIdle) {
-  write_block("left", false);
-  add_devices();
-  Driver* driver = make_driver();
-  ASSERT_EQ(driver->Setup(), 0);
-  ASSERT_TRUE(pd::wait_for([] { return pd::main_setup_result().has_value(); }));
+  Driver* driver = start_driver("left", false);
+  ASSERT_NE(driver, nullptr);
   ASSERT_EQ(*pd::main_setup_result(), 0);
   for (const player_devaddr_t& d : {kInput, kOutput, kLaser, kRight, kLeader}) EXPECT_EQ(pd::subscribers(d), 1);
   const std::vector<pd::Recorded> asked = pd::asked_of(kLaser);
@@ -214,11 +220,8 @@ TEST(DriverAdapter, SubscribesAsksTheLaserItsGeometryAndPassesCommandsThroughWhi
 }
 
 TEST(DriverAdapter, ALeaderDrivesToACommandedGoalRepliesWithItsWaypointsAndBrakesOnAStaleLaser) {
-  write_block("leader", true);
-  add_devices();
-  Driver* driver = make_driver();
-  ASSERT_EQ(driver->Setup(), 0);
-  ASSERT_TRUE(pd::wait_for([] { return pd::main_setup_result().has_value(); }));
+  Driver* driver = start_driver("leader", true);
+  ASSERT_NE(driver, nullptr);
   ASSERT_EQ(*pd::main_setup_result(), 0);
   Cycles cycles(true);
   ASSERT_TRUE(cycles.run(0.1));
@@ -270,11 +273,8 @@ TEST(DriverAdapter, ALeaderDrivesToACommandedGoalRepliesWithItsWaypointsAndBrake
 }
 
 TEST(DriverAdapter, APlannerGoalCommandSetsTheGoalToo) {
-  write_block("leader", true);
-  add_devices();
-  Driver* driver = make_driver();
-  ASSERT_EQ(driver->Setup(), 0);
-  ASSERT_TRUE(pd::wait_for([] { return pd::main_setup_result().has_value(); }));
+  Driver* driver = start_driver("leader", true);
+  ASSERT_NE(driver, nullptr);
   player_planner_cmd_t goal{};
   goal.goal.px = 8.0;
   goal.goal.py = 0.5;

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "free_map.h"
+#include "same_verdict.h"
 
 namespace harness {
 namespace {
@@ -190,16 +191,8 @@ TEST(MotionVerifier, BoundedCheckingGivesTheVerdictsAndMinimaOfExhaustiveCheckin
     const RunResult bounded = check(rec, MotionVerifier::Checking::kBounded, &skipped, &queries);
     const RunResult exhaustive = check(rec, MotionVerifier::Checking::kExhaustive);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    ASSERT_EQ(bounded.collision_free, exhaustive.collision_free) << exhaustive.collision_description;
-    EXPECT_EQ(bounded.collision_description, exhaustive.collision_description);
-    EXPECT_EQ(bounded.min_clearance_m, exhaustive.min_clearance_m);
-    EXPECT_EQ(bounded.min_clearance_time_s, exhaustive.min_clearance_time_s);
-    EXPECT_EQ(bounded.min_clearance_robot, exhaustive.min_clearance_robot);
-    EXPECT_EQ(bounded.min_clearance_where_m, exhaustive.min_clearance_where_m);
-    EXPECT_EQ(bounded.min_inter_robot_distance_m, exhaustive.min_inter_robot_distance_m);
-    for (std::size_t k = 0; k < bounded.robots.size(); ++k) {
-      EXPECT_EQ(bounded.robots[k].min_clearance_m, exhaustive.robots[k].min_clearance_m) << "robot " << k;
-    }
+    testing::expect_same_verdict_and_minima(bounded, exhaustive);
+    if (bounded.collision_free != exhaustive.collision_free) return;
     (bounded.collision_free ? clear : touched) += 1;
     near_misses += bounded.collision_free && bounded.min_clearance_m < 0.05;
     skipped_in_all += skipped;
