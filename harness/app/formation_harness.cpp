@@ -86,6 +86,7 @@ void draw_report(const char* executable, const std::string& run_dir) {
 // Fault levels given on the command line, replacing the scenario's (negative or empty: keep).
 struct FaultFlags {
   double laser_noise_m = -1.0, scan_drop = -1.0, spurious = -1.0, drift = -1.0, radio_latency_ms = -1.0, radio_loss = -1.0;
+  double cycle_delay_ms = -1.0, cycle_jitter_ms = -1.0, missed_cycles = -1.0, bunched_scans = -1.0;
   std::string blackout, motor_failure, disappear;
 };
 
@@ -97,6 +98,14 @@ void add_fault_options(CLI::App* command, FaultFlags* f) {
   command->add_option("--drift", f->drift, "fault: localisation drift [m per sqrt(s)]")->check(CLI::NonNegativeNumber);
   command->add_option("--radio-latency-ms", f->radio_latency_ms, "fault: radio latency [ms]")->check(CLI::NonNegativeNumber);
   command->add_option("--radio-loss", f->radio_loss, "fault: probability a radio message is lost")->check(probability);
+  command->add_option("--cycle-delay-ms", f->cycle_delay_ms, "fault: a command takes effect this late [ms]")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--cycle-jitter-ms", f->cycle_jitter_ms, "fault: and up to this much later, uniformly [ms]")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--missed-cycles", f->missed_cycles, "fault: probability a robot's control cycle does not run")
+      ->check(probability);
+  command->add_option("--bunched-scans", f->bunched_scans, "fault: probability a scan arrives late, with the next")
+      ->check(probability);
   command->add_option("--blackout", f->blackout, "fault: ROBOT,FROM_S,DURATION_S: one robot's radio is silent for a while");
   command->add_option("--motor-failure", f->motor_failure, "fault: ROBOT,AT_S: a robot stops dead");
   command->add_option("--disappear", f->disappear, "fault: ROBOT,AT_S: a robot stops dead and its radio goes silent for good");
@@ -122,6 +131,10 @@ void apply_fault_flags(const FaultFlags& f, harness::Scenario* s) {
   if (f.drift >= 0.0) s->faults.localisation_drift_m_per_sqrt_s = f.drift;
   if (f.radio_latency_ms >= 0.0) s->radio.latency_s = f.radio_latency_ms / 1000.0;
   if (f.radio_loss >= 0.0) s->radio.loss_probability = f.radio_loss;
+  if (f.cycle_delay_ms >= 0.0) s->faults.timing.delay_s = f.cycle_delay_ms / 1000.0;
+  if (f.cycle_jitter_ms >= 0.0) s->faults.timing.jitter_s = f.cycle_jitter_ms / 1000.0;
+  if (f.missed_cycles >= 0.0) s->faults.timing.missed_cycle_probability = f.missed_cycles;
+  if (f.bunched_scans >= 0.0) s->faults.timing.bunched_scan_probability = f.bunched_scans;
   if (!f.blackout.empty()) {
     const auto [robot, v] = robot_and_numbers(f.blackout, 2, "--blackout", *s);
     if (v[0] < 0.0 || v[1] <= 0.0) throw formation::ConfigError("<command line>", "--blackout", "needs FROM_S >= 0 and DURATION_S > 0");
@@ -149,6 +162,10 @@ std::string fault_flags_text(const FaultFlags& f) {
   number("--drift", f.drift);
   number("--radio-latency-ms", f.radio_latency_ms);
   number("--radio-loss", f.radio_loss);
+  number("--cycle-delay-ms", f.cycle_delay_ms);
+  number("--cycle-jitter-ms", f.cycle_jitter_ms);
+  number("--missed-cycles", f.missed_cycles);
+  number("--bunched-scans", f.bunched_scans);
   if (!f.blackout.empty()) out << " --blackout " << f.blackout;
   if (!f.motor_failure.empty()) out << " --motor-failure " << f.motor_failure;
   if (!f.disappear.empty()) out << " --disappear " << f.disappear;
@@ -322,7 +339,12 @@ int main(int argc, char** argv) {
   verify->add_flag("--exhaustive", verify_exhaustive,
                    "make the run again from its scenario and seed with every FCL query at every step, and compare "
                    "its verdict and minima with the recorded ones (slow)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // Help is not an error; every malformed or out-of-range option is bad input (exit 2).
+    return app.exit(error) == 0 ? 0 : 2;
+  }
 
   if (verify->parsed() && verify_exhaustive) {
     namespace fs = std::filesystem;

@@ -102,6 +102,35 @@ TEST(SweptSeeds, ThreeCorridorsSeed802StaysOffTheWall) {
   EXPECT_TRUE(r.goal_reached || r.sim_time_s > 78.45) << formation::to_string(r.leader_status) << " at " << r.sim_time_s;
 }
 
+// Timing faults: a command takes effect as late as the delay says; a robot whose every
+// cycle is missed never gets a command; scans held back leave the run as deterministic.
+TEST(Faults, ACommandDelayMakesTheTeamMoveOffThatMuchLater) {
+  Scenario scenario = load_scenario(kDefault);
+  scenario.duration_s = 3.0;
+  const auto first_motion_s = [](const RunResult& r) {
+    for (const TrajectorySample& s : r.trajectory) {
+      if (std::abs(s.actual.linear_mps) > 1e-6 || std::abs(s.actual.angular_radps) > 1e-6) return s.time_s;
+    }
+    return -1.0;
+  };
+  const double on_time_s = first_motion_s(run_scenario(scenario));
+  scenario.faults.timing.delay_s = 0.5;
+  const RunResult late = run_scenario(scenario);
+  ASSERT_GE(on_time_s, 0.0);
+  EXPECT_NEAR(first_motion_s(late), on_time_s + 0.5, 1e-9);
+
+  scenario.faults.timing = TimingFaults{};
+  scenario.faults.timing.missed_cycle_probability = 1.0;
+  EXPECT_LT(first_motion_s(run_scenario(scenario)), 0.0);  // never commanded, never moves
+
+  scenario.faults.timing = TimingFaults{0.05, 0.1, 0.1, 0.3};
+  const RunResult a = run_scenario(scenario), b = run_scenario(scenario);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_EQ(a.trajectory[i].pose.translation_m, b.trajectory[i].pose.translation_m) << i;
+  }
+}
+
 TEST(Faults, ALeaderThatStopsDeadStopsTheTeamWithoutACollision) {
   Scenario scenario = load_scenario(kDefault);
   scenario.faults.robot_failure = RobotFailure{RobotFailure::Kind::kMotorFailure, "leader", 5.0};

@@ -91,6 +91,16 @@ if(NOT last_stderr MATCHES "--blackout: 'ghost' is not a robot")
   message(FATAL_ERROR "message does not name the option: ${last_stderr}")
 endif()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run3" --motor-failure left)
+# Timing faults on the command line go into the sweep's fault levels; bad ones are refused.
+expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 2 --out "${WORK_DIR}/timed" --cycle-delay-ms 50
+            --cycle-jitter-ms 20 --missed-cycles 0.1 --bunched-scans 0.2)
+file(READ "${WORK_DIR}/timed/summary.json" timed)
+string(JSON delay GET "${timed}" faults timing delay_ms)
+string(JSON bunched GET "${timed}" faults timing bunched_scans)
+if(NOT delay EQUAL 50 OR NOT bunched EQUAL 0.2)
+  message(FATAL_ERROR "sweep summary's timing faults: delay ${delay}, bunched ${bunched}")
+endif()
+expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run4" --missed-cycles 2)
 
 # merge: two shards of 4 seeds equal one sweep of 8, per seed (runs.csv byte for byte) and
 # in every count; shards that overlap, leave a gap or differ in faults are refused.

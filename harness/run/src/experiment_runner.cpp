@@ -1,5 +1,7 @@
 #include "harness/run/experiment_runner.h"
 
+#include <deque>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "formation/control/straight_line_attraction.h"
 #include "formation/planning/planner_reactor.h"
 #include "harness/run/motion_verifier.h"
+#include "harness/sim/cycle_timing.h"
 #include "harness/sim/fault_injector.h"
 #include "harness/sim/grid_world.h"
 #include "harness/sim/seeded_random.h"
@@ -90,6 +93,14 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   const std::optional<RobotFailure>& failure = scenario.faults.robot_failure;
   bool failure_done = false;
   std::vector<std::optional<formation::LaserScan>> delivered_scans(n);
+  // Timing faults: scans held back to arrive with the next, and commands waiting to take effect.
+  CycleTiming timing(scenario.faults.timing, component_generator(scenario.seed, component_id(Component::kTiming, 0)));
+  std::vector<std::optional<formation::LaserScan>> held_back_scans(n);
+  struct PendingCommand {
+    double at_s;
+    formation::VelocityCommand command;
+  };
+  std::vector<std::deque<PendingCommand>> pending_commands(n);
 
   std::vector<OrientedBox> footprints;
   for (formation::RobotIndex k = 0; k < n; ++k) footprints.push_back(team.footprint(k));
@@ -161,15 +172,28 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       for (formation::RobotIndex k = 0; k < n; ++k) {
         formation::LaserScan scan = team.scan(k, now, world, people_now, person_radius);
         faults.add_spurious_readings(&scan);
-        // A lost scan leaves the robot with the last one it received.
-        if (!faults.drop_scan()) delivered_scans[k] = std::move(scan);
+        // A lost scan leaves the robot with the last one it received; one held back arrives
+        // with the next, and the robot takes the newer.
+        if (!faults.drop_scan()) held_back_scans[k] = std::move(scan);
+        if (held_back_scans[k] && !timing.holds_scan_back()) {
+          delivered_scans[k] = std::move(held_back_scans[k]);
+          held_back_scans[k].reset();
+        }
+        // A missed cycle: the controller does not run, and the robot's last command stays on.
+        if (timing.misses_cycle()) continue;
         input.now_s = now;
         input.own = estimates[k];
         if (k == leader) leader_estimate_m = estimates[k].T_world_robot.translation_m;
         input.T_odom_robot = team.odometry(k);
         input.scan = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
         input.team = team.received_by(k);
-        team.command(k, cycles[k].step(&input).command);
+        const formation::VelocityCommand& command = cycles[k].step(&input).command;
+        const double delay_s = timing.command_delay_s();
+        if (delay_s > 0.0) {
+          pending_commands[k].push_back({now + delay_s, command});
+        } else {
+          team.command(k, command);
+        }
       }
       result.leader_status = leader_cycle.attraction_status();
       result.max_control_cycle_compute_s = std::max(
@@ -212,6 +236,13 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       if (stop) break;
     }
 
+    // Commands that were computed late take effect now.
+    for (formation::RobotIndex k = 0; k < n; ++k) {
+      while (!pending_commands[k].empty() && pending_commands[k].front().at_s <= now + 1e-9) {
+        team.command(k, pending_commands[k].front().command);
+        pending_commands[k].pop_front();
+      }
+    }
     // Physics, then verification of the motion just made.
     for (formation::RobotIndex k = 0; k < n; ++k) before[k] = team.footprint(k);
     team.physics_step(scenario.physics_step_s);

@@ -70,6 +70,11 @@ nlohmann::ordered_json fault_levels(const Scenario& s) {
   } else {
     f["radio_blackout"] = nullptr;
   }
+  const TimingFaults& t = s.faults.timing;
+  f["timing"] = {{"delay_ms", 1000.0 * t.delay_s},
+                 {"jitter_ms", 1000.0 * t.jitter_s},
+                 {"missed_cycles", t.missed_cycle_probability},
+                 {"bunched_scans", t.bunched_scan_probability}};
   if (s.faults.robot_failure) {
     const RobotFailure& r = *s.faults.robot_failure;
     f["robot_failure"] = {{"robot", r.robot},

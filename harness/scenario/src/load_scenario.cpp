@@ -65,6 +65,16 @@ void read_faults(const Context& ctx, const YAML::Node& node, const std::vector<s
     b.finish();
     f->radio_blackout = blackout;
   }
+  if (r.has("timing")) {
+    MapReader t(ctx, r.child("timing"), "faults.timing");
+    f->timing.delay_s = t.real("delay_ms", 1000.0 * f->timing.delay_s, non_negative()) / 1000.0;
+    f->timing.jitter_s = t.real("jitter_ms", 1000.0 * f->timing.jitter_s, non_negative()) / 1000.0;
+    f->timing.missed_cycle_probability =
+        t.real("missed_cycle_probability", f->timing.missed_cycle_probability, between(0.0, 1.0));
+    f->timing.bunched_scan_probability =
+        t.real("bunched_scan_probability", f->timing.bunched_scan_probability, between(0.0, 1.0));
+    t.finish();
+  }
   if (r.has("robot_failure")) {
     MapReader b(ctx, r.child("robot_failure"), "faults.robot_failure");
     RobotFailure failure;

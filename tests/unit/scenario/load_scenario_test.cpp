@@ -162,6 +162,23 @@ TEST_F(ScenarioFiles, ReadsFaults) {
   EXPECT_EQ(s.faults.robot_failure->at_s, 9.0);
 }
 
+TEST_F(ScenarioFiles, ReadsTimingFaultsInMillisecondsAndRejectsBadOnes) {
+  const Scenario s = load_scenario(write(std::string(kGood) +
+                                         "faults:\n  timing: {delay_ms: 50, jitter_ms: 100, missed_cycle_probability: 0.1,"
+                                         " bunched_scan_probability: 0.2}\n"));
+  EXPECT_DOUBLE_EQ(s.faults.timing.delay_s, 0.05);
+  EXPECT_DOUBLE_EQ(s.faults.timing.jitter_s, 0.1);
+  EXPECT_EQ(s.faults.timing.missed_cycle_probability, 0.1);
+  EXPECT_EQ(s.faults.timing.bunched_scan_probability, 0.2);
+  const Scenario none = load_scenario(write(kGood));
+  EXPECT_EQ(none.faults.timing.delay_s, 0.0);
+  EXPECT_EQ(none.faults.timing.missed_cycle_probability, 0.0);
+  expect_rejected(std::string(kGood) + "faults: {timing: {delay_ms: -5}}\n", {"faults.timing.delay_ms", "-5"});
+  expect_rejected(std::string(kGood) + "faults: {timing: {missed_cycle_probability: 1.5}}\n",
+                  {"faults.timing.missed_cycle_probability", "1.5"});
+  expect_rejected(std::string(kGood) + "faults: {timing: {late_ms: 5}}\n", {"faults.timing", "late_ms"});
+}
+
 }  // namespace
 }  // namespace harness
 

@@ -23,6 +23,20 @@ struct RadioBlackout {
   double duration_s = 0.0;  ///< > 0
 };
 
+/// Faults of a robot's computer, each drawn per robot and control cycle: the command
+/// applied late, cycles missed, scans arriving late and then together.
+struct TimingFaults {
+  /// The command of a cycle takes effect this long after the cycle [s], >= 0 ...
+  double delay_s = 0.0;
+  /// ... plus a uniform draw in [0, jitter_s] [s], >= 0.
+  double jitter_s = 0.0;
+  /// Probability that a robot's cycle does not run: its last command stays on, in [0, 1].
+  double missed_cycle_probability = 0.0;
+  /// Probability that a robot's scan of a cycle is held back and arrives with the next
+  /// one (the robot then takes the newer), in [0, 1].
+  double bunched_scan_probability = 0.0;
+};
+
 /// The faults a run injects beyond the sensor, localisation and radio noise of the
 /// scenario's models (laser noise, radio latency and loss are those models' levels). Every
 /// draw comes from the run's seed. Defaults inject nothing. Documented in harness/README.md,
@@ -38,6 +52,7 @@ struct FaultModel {
   double localisation_drift_m_per_sqrt_s = 0.0;
   std::optional<RadioBlackout> radio_blackout;
   std::optional<RobotFailure> robot_failure;
+  TimingFaults timing;
 };
 
 }  // namespace harness

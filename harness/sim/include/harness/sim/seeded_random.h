@@ -22,6 +22,7 @@ enum class Component : std::uint64_t {
   kPeople = 4,
   kFaults = 5,
   kOdometry = 6,
+  kTiming = 7,
 };
 
 inline std::uint64_t component_id(Component kind, std::uint64_t index) {
