@@ -45,6 +45,7 @@ environment:
 robot:               # a Pioneer 3-AT: the controller drives it, the simulator moves it, the verifier checks it
   footprint: {length_m: 0.51, width_m: 0.50}
   actuator_time_constant_s: 0.15  # the wheels' lag behind a command
+  command_latency_s: 0.0          # a command's worst delay from its cycle to the motors
   dynamics:          # the motion generator's model (eq. 10-11)
     mass_kg: 12.0
     wheel_radius_m: 0.1075

@@ -66,7 +66,7 @@ TEST(LoadFormationConfig, ValuesAreReadInTheirUnitsAndAnglesConvertedFromDegrees
   const FormationConfig config = parse_formation_config(with(R"(
 gains: {spring_stiffness_N_per_m: 12.5}
 environment: {corridor_angle_threshold_deg: 30}
-robot: {limits: {max_angular_deg_per_s: 90}, actuator_time_constant_s: 0.3}
+robot: {limits: {max_angular_deg_per_s: 90}, actuator_time_constant_s: 0.3, command_latency_s: 0.12}
 controller: {inputs: {stale_teammate_policy: drop_links}, control_period_s: 0.3,
              governor: {braking_limit: {teammate_position_sigmas: 2, return_memory_s: 1.5}}}
 scan: {outlier_filter: {kind: statistical, mean_k: 5}}
@@ -79,6 +79,7 @@ scan: {outlier_filter: {kind: statistical, mean_k: 5}}
   EXPECT_EQ(config.controller.governor.braking_limit.teammate_position_sigmas, 2.0);
   EXPECT_EQ(config.controller.governor.braking_limit.return_memory_s, 1.5);
   EXPECT_EQ(config.robot.actuator_time_constant_s, 0.3);
+  EXPECT_EQ(config.robot.command_latency_s, 0.12);
   EXPECT_EQ(config.scan.outlier_filter.kind, OutlierFilterKind::kStatistical);
   EXPECT_EQ(config.scan.outlier_filter.mean_k, 5);
 }
@@ -151,6 +152,7 @@ TEST(LoadFormationConfigRejects, OutOfRangeValues) {
                   {"controller.governor.braking_limit.teammate_position_sigmas", "must be >= 0", "-1"});
   expect_rejected(with("controller: {governor: {braking_limit: {return_memory_s: -2}}}\n"),
                   {"controller.governor.braking_limit.return_memory_s", "must be >= 0", "-2"});
+  expect_rejected(with("robot: {command_latency_s: -0.1}\n"), {"robot.command_latency_s", "must be >= 0", "-0.1"});
   expect_rejected(with("robot: {actuator_time_constant_s: -0.15}\n"),
                   {"robot.actuator_time_constant_s", "must be >= 0", "-0.15"});
 }

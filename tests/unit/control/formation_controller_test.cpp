@@ -143,10 +143,11 @@ TEST(BrakingLimit, FreeDistanceAheadFollowsTheArcTheRobotTurnsOn) {
   EXPECT_LE(free_distance_ahead_m(points, {1.0}, options), 0.5 - 0.255);
 }
 
-// The fastest forward speed v that, driven for one control period T and then braked at a,
-// stops within `room_m`: v T + v^2 / (2 a) = room.
+// The fastest forward speed v that, driven for one control period and the command's latency
+// T and then braked at a, stops within `room_m`: v T + v^2 / (2 a) = room.
 double stopping_speed_mps(const FormationConfig& config, double room_m) {
-  const double a = config.robot.limits.max_linear_accel_mps2, T = config.controller.control_period_s;
+  const double a = config.robot.limits.max_linear_accel_mps2;
+  const double T = config.controller.control_period_s + config.robot.command_latency_s;
   return std::sqrt(a * a * T * T + 2.0 * a * room_m) - a * T;
 }
 
@@ -361,25 +362,35 @@ TEST(GiveWay, BesideIsMeasuredAlongTheLeadersHeading) {
 // its footprint, widened by the stop margin (0.15 m) on every side, is in the way, so the
 // follower pulled forward drives no faster than stops it short of that.
 TEST(BrakingLimit, ATeammatesFootprintFromTheRadioIsInTheWay) {
-  const FormationConfig config = triangle_without_rear_link();
-  auto team = team_at_rest(config, Pose2{}, 1.0);
-  team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);  // far behind: pulled
-  team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
-  const double free_m = 1.2 - (0.255 + 0.15) - 0.255;
-  const double bound = stopping_speed_mps(config, free_m - 0.15);
-  FormationController controller(config, 2);
-  const std::vector<ControlOutput> outputs = run_cycles(&controller, 2, team, empty_scan(1.0), 1.0, 20);
-  double fastest = 0.0;
-  for (const ControlOutput& out : outputs) {
-    ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
-    fastest = std::max(fastest, out.command.linear_mps);
+  for (const double latency_s : {0.0, 0.2}) {
+    FormationConfig config = triangle_without_rear_link();
+    // A command that reaches the motors late lets the last one drive on meanwhile: the
+    // bound falls with the latency (stopping_speed_mps counts it).
+    config.robot.command_latency_s = latency_s;
+    auto team = team_at_rest(config, Pose2{}, 1.0);
+    team[2]->T_world_robot.translation_m += Eigen::Vector2d(-2.0, 0.0);  // far behind: pulled
+    team[1]->T_world_robot = Pose2{team[2]->T_world_robot.translation_m + Eigen::Vector2d(1.2, 0.0), 0.0};
+    const double free_m = 1.2 - (0.255 + 0.15) - 0.255;
+    const double bound = stopping_speed_mps(config, free_m - 0.15);
+    FormationController controller(config, 2);
+    const std::vector<ControlOutput> outputs = run_cycles(&controller, 2, team, empty_scan(1.0), 1.0, 20);
+    double fastest = 0.0;
+    for (const ControlOutput& out : outputs) {
+      ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+      fastest = std::max(fastest, out.command.linear_mps);
+    }
+    const ControlOutput& out = outputs.back();
+    // Straight ahead exactly; along an arc short by less than its 0.02 m step.
+    EXPECT_LE(out.diagnostics.free_distance_ahead_m, free_m + 1e-9);
+    EXPECT_GT(out.diagnostics.free_distance_ahead_m, free_m - 0.02 - 1e-9);
+    EXPECT_LE(fastest, bound + 1e-9);
+    EXPECT_GT(fastest, 0.5 * bound);
+    if (latency_s > 0.0) {
+      FormationConfig on_time = config;
+      on_time.robot.command_latency_s = 0.0;
+      EXPECT_LT(bound, stopping_speed_mps(on_time, free_m - 0.15) - 0.02);
+    }
   }
-  const ControlOutput& out = outputs.back();
-  // Straight ahead exactly; along an arc short by less than its 0.02 m step.
-  EXPECT_LE(out.diagnostics.free_distance_ahead_m, free_m + 1e-9);
-  EXPECT_GT(out.diagnostics.free_distance_ahead_m, free_m - 0.02 - 1e-9);
-  EXPECT_LE(fastest, bound + 1e-9);
-  EXPECT_GT(fastest, 0.5 * bound);
 }
 
 // The same teammate 1.2 m ahead, now driving at 0.4 m/s and heard 0.3 s ago. Coming

@@ -281,6 +281,7 @@ void read_robot(const Context& ctx, const YAML::Node& node, RobotModel* robot) {
   f.finish();
   robot->actuator_time_constant_s =
       r.real("actuator_time_constant_s", robot->actuator_time_constant_s, non_negative());
+  robot->command_latency_s = r.real("command_latency_s", robot->command_latency_s, non_negative());
   read_dynamics(ctx, r.child("dynamics"), &robot->dynamics);
   read_limits(ctx, r.child("limits"), &robot->limits);
   r.finish();

@@ -15,6 +15,10 @@ struct RobotModel {
   /// The wheels follow a commanded speed as a first-order lag with this time constant
   /// [s], >= 0. The simulator applies it; the governor's turn limit allows for it.
   double actuator_time_constant_s = 0.15;
+  /// The longest a command takes, from the control cycle that computed it, to reach the
+  /// motors [s], >= 0: the computer's and the link's latency. The governor's limits allow
+  /// for it, as the previous command drives on meanwhile.
+  double command_latency_s = 0.0;
   /// Mass, wheel geometry and friction of the motion generator's model (eq. 10-11).
   MotionModelParameters dynamics;
   /// Speeds, accelerations and the dead band.
