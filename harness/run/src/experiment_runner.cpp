@@ -1,10 +1,9 @@
 #include "harness/run/experiment_runner.h"
 
-#include <deque>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
 
