@@ -119,7 +119,7 @@ TEST(HarnessRun, AGoalBeyondAClosedGapIsDiagnosedInTheMetrics) {
   EXPECT_NEAR(r.leader_blockage->where_world_m.y(), 0.0, 0.3);
   EXPECT_NEAR(r.leader_blockage->gap_width_m, 0.6, g.resolution_m + 1e-9);
 
-  const std::string path = ::testing::TempDir() + "/blocked_metrics.json";
+  const std::string path = ::testing::TempDir() + "/blocked_metrics_" + std::to_string(::getpid()) + ".json";
   write_metrics_json(r, path);
   const std::string json = file_text(path);
   EXPECT_NE(json.find("\"planner_blockage\""), std::string::npos);

@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "formation/config/config_error.h"
@@ -50,11 +52,15 @@ SweepResult runs(std::uint64_t first, std::size_t count) {
 
 class SweepMerge : public ::testing::Test {
  protected:
-  fs::path dir_ = fs::path(::testing::TempDir()) / "sweep_merge_test";
+  // One folder per test and process: CTest runs the tests of this fixture in parallel.
+  fs::path dir_ = fs::path(::testing::TempDir()) /
+                  ("sweep_merge_test_" + std::to_string(::getpid()) + "_" +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   void SetUp() override {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
+  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const SweepResult& result, const SweepHeader& h) {
     const fs::path d = dir_ / name;
     fs::create_directories(d);
