@@ -102,6 +102,14 @@ if(NOT delay EQUAL 50 OR NOT bunched EQUAL 0.2)
 endif()
 expect_exit(2 "${HARNESS}" run "${WORK_DIR}/short.yaml" --out "${WORK_DIR}/run4" --missed-cycles 2)
 
+# sweep --check-only checks the scenario and options and writes nothing.
+expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 3 --out "${WORK_DIR}/checked" --check-only)
+if(EXISTS "${WORK_DIR}/checked")
+  message(FATAL_ERROR "sweep --check-only wrote ${WORK_DIR}/checked")
+endif()
+expect_exit(2 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 3 --out "${WORK_DIR}/checked" --check-only
+            --blackout ghost,1,2)
+
 # merge: two shards of 4 seeds equal one sweep of 8, per seed (runs.csv byte for byte) and
 # in every count; shards that overlap, leave a gap or differ in faults are refused.
 expect_exit(0 "${HARNESS}" sweep "${WORK_DIR}/short.yaml" --seeds 8 --jobs 2 --out "${WORK_DIR}/whole" --scan-drop 0.2)

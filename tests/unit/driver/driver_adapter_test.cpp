@@ -126,6 +126,15 @@ Driver* start_driver(const std::string& robot, bool planner) {
   return driver;
 }
 
+// The planner's state the driver published last.
+player_planner_data_t last_planner_state() {
+  pd::Recorded state;
+  for (const pd::Recorded& r : pd::published()) {
+    if (Device::MatchDeviceAddress(r.addr, kPlanner) && r.type == PLAYER_MSGTYPE_DATA) state = r;
+  }
+  return state.as<player_planner_data_t>();
+}
+
 std::vector<pd::Recorded> velocity_commands() {
   std::vector<pd::Recorded> out;
   for (const pd::Recorded& r : pd::sent_to(kOutput)) {
@@ -236,11 +245,7 @@ TEST(DriverAdapter, ALeaderDrivesToACommandedGoalRepliesWithItsWaypointsAndBrake
   std::vector<pd::Recorded> commands = velocity_commands();
   ASSERT_FALSE(commands.empty());
   EXPECT_GT(commands.back().as<player_position2d_cmd_vel_t>().vel.px, 0.05);
-  pd::Recorded state;
-  for (const pd::Recorded& r : pd::published()) {
-    if (Device::MatchDeviceAddress(r.addr, kPlanner) && r.type == PLAYER_MSGTYPE_DATA) state = r;
-  }
-  const auto planner = state.as<player_planner_data_t>();
+  const player_planner_data_t planner = last_planner_state();
   EXPECT_EQ(planner.goal.px, 12.0);
   EXPECT_EQ(planner.valid, 1);
   EXPECT_GT(planner.waypoints_count, 2u);
@@ -281,12 +286,9 @@ TEST(DriverAdapter, APlannerGoalCommandSetsTheGoalToo) {
   pd::deliver(kPlanner, PLAYER_MSGTYPE_CMD, PLAYER_PLANNER_CMD_GOAL, &goal, sizeof goal);
   Cycles cycles(true);
   ASSERT_TRUE(cycles.run(0.1));
-  pd::Recorded state;
-  for (const pd::Recorded& r : pd::published()) {
-    if (Device::MatchDeviceAddress(r.addr, kPlanner) && r.type == PLAYER_MSGTYPE_DATA) state = r;
-  }
-  EXPECT_EQ(state.as<player_planner_data_t>().goal.px, 8.0);
-  EXPECT_EQ(state.as<player_planner_data_t>().goal.py, 0.5);
+  const player_planner_data_t planner = last_planner_state();
+  EXPECT_EQ(planner.goal.px, 8.0);
+  EXPECT_EQ(planner.goal.py, 0.5);
   driver->Shutdown();
   delete driver;
 }

@@ -13,20 +13,14 @@ constexpr double kStraightCurvature_per_m = 1e-3;
 // The footprint's pose after arc length s_m along the arc of curvature k (robot frame at
 // the arc's start): its heading's cosine and sine, and its centre.
 struct ArcPose {
-  double c = 1.0, s = 0.0;
-  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
-  ArcPose() = default;
-  ArcPose(double k, double s_m) {
-    const double heading = k * s_m;
-    c = std::cos(heading);
-    s = std::sin(heading);
-    origin_m = {s / k, (1.0 - c) / k};
-  }
+  ArcPose(double k, double s_m) : c(std::cos(k * s_m)), s(std::sin(k * s_m)), origin_m(s / k, (1.0 - c) / k) {}
   // True when `p` lies under the footprint placed at this pose.
   bool covers(const Eigen::Vector2d& p, const Footprint& footprint) const {
     const Eigen::Vector2d d = p - origin_m;
     return footprint.covers({c * d.x() + s * d.y(), -s * d.x() + c * d.y()});
   }
+  double c, s;
+  Eigen::Vector2d origin_m;
 };
 
 // The poses at steps 0, 1, 2, ... of one arc, computed as far as the points ask for them:

@@ -6,6 +6,8 @@
 #include <queue>
 #include <utility>
 
+#include "formation/planning/inflation.h"
+
 namespace formation {
 namespace {
 
@@ -93,8 +95,7 @@ PlanBlockage find_plan_blockage(const GridGeometry& g, const std::vector<std::ui
   // starts: the leader's cell, or, when that is inside the inflation, any cell within two.
   const std::size_t n = g.cell_count();
   const auto open = [&](std::size_t i) {
-    return clearance[i] / g.resolution_m >
-           std::sqrt(std::pow(inflation_radius_m / g.resolution_m, 2) + 1e-9);  // inflation_disk's rule
+    return !within_inflation(clearance[i] / g.resolution_m, inflation_radius_m / g.resolution_m);
   };
   std::vector<double> best(n, -kInfinity);
   std::vector<std::size_t> parent(n, n);

@@ -10,7 +10,7 @@ std::vector<CellIndex> inflation_disk(double radius_m, double resolution_m) {
   std::vector<CellIndex> disk;
   for (int dy = -reach; dy <= reach; ++dy) {
     for (int dx = -reach; dx <= reach; ++dx) {
-      if (dx * dx + dy * dy <= radius_cells * radius_cells + 1e-9) disk.push_back({dx, dy});
+      if (within_inflation(std::hypot(dx, dy), radius_cells)) disk.push_back({dx, dy});
     }
   }
   return disk;

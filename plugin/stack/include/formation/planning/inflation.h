@@ -7,6 +7,12 @@
 
 namespace formation {
 
+/// The inflation's rule: a cell whose centre lies `distance_cells` from an obstacle cell's
+/// centre is within a radius of `radius_cells` (both in cells; a hair's tolerance).
+inline bool within_inflation(double distance_cells, double radius_cells) {
+  return distance_cells * distance_cells <= radius_cells * radius_cells + 1e-9;
+}
+
 /// Offsets of the cells whose centres lie within `radius_m` of a cell's centre, on cells
 /// of `resolution_m` [m].
 std::vector<CellIndex> inflation_disk(double radius_m, double resolution_m);
