@@ -156,6 +156,14 @@ TEST_F(MapFiles, RefusesATruncatedPgmWhoseMissingPixelsWouldBeUndefined) {
   EXPECT_EQ(map.at({2, 1}), CellOccupancy::kFree);
 }
 
+// A colour PNM whose maxval runs into a control byte: the decoder would read its own way and
+// then past the file's end (a fuzzer found it); the loader refuses it first.
+TEST_F(MapFiles, RefusesABinaryPnmWhoseHeaderDoesNotParse) {
+  write_text("odd.ppm", std::string("P6\n 444444 44 444\x05\x00\x00\x00") + "4444444444\n`" + std::string(1, '\0'));
+  expect_rejected("image: odd.ppm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+                  {"image", "odd.ppm", "binary PNM header that does not parse"});
+}
+
 TEST_F(MapFiles, RejectsMissingOrUnreadableImages) {
   expect_rejected("resolution: 0.5\norigin: [0, 0, 0]\n", {"image", "missing"});
   expect_rejected("image: nothere.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n", {"image", "nothere.pgm", "does not exist"});

@@ -70,6 +70,18 @@ std::optional<PnmLayout> read_pnm_layout(const std::string& path) {
 GreyImage decode_image(const std::string& path, const std::string& source, const std::string& key) {
   if (!std::filesystem::is_regular_file(path)) throw ConfigError(source, key, "image '" + path + "' does not exist");
   int width = 0, height = 0, channels = 0;
+  // A binary PNM whose header Netpbm's rules do not read is refused before the decoder,
+  // which reads such headers its own way and then reads past the file's end.
+  {
+    std::ifstream in(path, std::ios::binary);
+    char magic[2] = {0, 0};
+    const bool pnm = in.read(magic, 2) && magic[0] == 'P' && (magic[1] == '5' || magic[1] == '6');
+    if (pnm && !read_pnm_layout(path)) {
+      throw ConfigError(source, key,
+                        "image '" + path + "' has a binary PNM header that does not parse (magic, width, height and "
+                                           "maxval, each followed by whitespace)");
+    }
+  }
   // The header alone first: the decoder allocates whatever size it claims, and it takes a
   // binary PNM that stops short, leaving the missing pixels undefined.
   if (stbi_info(path.c_str(), &width, &height, &channels) == 1) {
