@@ -55,7 +55,7 @@ if(FORMATION_BUILD_TESTS)
   target_link_libraries(verify_test PRIVATE harness_verify ${OCTOMAP_LIBRARIES})
   formation_test(scenario_test unit/scenario/load_scenario_test.cpp unit/scenario/quick_scenario_test.cpp)
   target_link_libraries(scenario_test PRIVATE harness_scenario)
-  formation_test(harness_run_test unit/run/motion_verifier_test.cpp unit/run/sweep_merge_test.cpp integration/harness_run_test.cpp
+  formation_test(harness_run_test unit/run/motion_verifier_test.cpp unit/run/sweep_merge_test.cpp unit/run/diagnostics_output_test.cpp integration/harness_run_test.cpp
                  integration/verify_recording_test.cpp
                  integration/faults_and_sweep_test.cpp)
   target_link_libraries(harness_run_test PRIVATE harness_run)

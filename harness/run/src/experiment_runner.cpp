@@ -23,6 +23,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+RobotCycleRecord cycle_record(double now_s, formation::RobotIndex robot, const formation::ControlDiagnostics& diag) {
+  RobotCycleRecord r;
+  r.time_s = now_s;
+  r.robot = robot;
+  r.safe_stop = diag.safe_stop;
+  r.giving_way = diag.giving_way;
+  r.stall_relief = diag.stall_relief;
+  r.structure_world_N = diag.structure.total_world_N;
+  r.environment_world_N = diag.environment_world_N;
+  r.attraction_world_N = diag.is_leader ? diag.attraction.force_world_N : Eigen::Vector2d::Zero();
+  r.total_world_N = diag.total_world_N;
+  r.returns_robot_m = diag.scan.kept.points_robot_m;
+  r.segments_robot_m = diag.scan.segments_robot;
+  return r;
+}
+
 }  // namespace
 
 RunOutcome classify(const RunResult& result) {
@@ -168,6 +184,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
           });
       people_now.clear();
       for (const WalkingPerson& person : scenario.people) people_now.push_back(person.position_at(now));
+      if (scenario.record_diagnostics && !people_now.empty()) result.people.push_back({now, people_now});
       for (formation::RobotIndex k = 0; k < n; ++k) {
         formation::LaserScan scan = team.scan(k, now, world, people_now, person_radius);
         faults.add_spurious_readings(&scan);
@@ -186,7 +203,9 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
         input.T_odom_robot = team.odometry(k);
         input.scan = delivered_scans[k] ? &*delivered_scans[k] : nullptr;
         input.team = team.received_by(k);
-        const formation::VelocityCommand& command = cycles[k].step(&input).command;
+        const formation::ControlOutput& output = cycles[k].step(&input);
+        if (scenario.record_diagnostics) result.robot_cycles.push_back(cycle_record(now, k, output.diagnostics));
+        const formation::VelocityCommand& command = output.command;
         const double delay_s = timing.command_delay_s();
         if (delay_s > 0.0) {
           pending_commands[k].push_back({now + delay_s, command});

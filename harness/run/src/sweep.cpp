@@ -122,7 +122,10 @@ void write_sweep_summary(const SweepResult& result, const SweepHeader& header, c
   j["faults"] = nlohmann::ordered_json::parse(header.faults_json);
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (const SweepRun& r : result.runs) {
-    if (r.outcome != RunOutcome::kSuccess) failed.push_back({{"seed", r.seed}, {"outcome", to_string(r.outcome)}, {"detail", r.detail}});
+    if (r.outcome == RunOutcome::kSuccess) continue;
+    nlohmann::ordered_json f{{"seed", r.seed}, {"outcome", to_string(r.outcome)}, {"detail", r.detail}};
+    if (!r.replay_dir.empty()) f["replay_dir"] = r.replay_dir;
+    failed.push_back(f);
   }
   j["failed_runs"] = failed;
   j["replay"] = header.replay_command;
@@ -157,10 +160,12 @@ void write_sweep_summary(const SweepResult& result, const SweepHeader& header, c
   md << line;
   md << "Fault levels: `" << j["faults"].dump() << "`\n\n";
   if (!failed.empty()) {
-    md << "| seed | outcome | detail |\n|---|---|---|\n";
+    md << "| seed | outcome | detail | kept |\n|---|---|---|---|\n";
     for (const auto& f : failed) {
       md << "| " << f["seed"].get<std::uint64_t>() << " | " << f["outcome"].get<std::string>() << " | "
-         << f["detail"].get<std::string>() << " |\n";
+         << f["detail"].get<std::string>() << " | ";
+      if (f.contains("replay_dir")) md << "[report](" << f["replay_dir"].get<std::string>() << "/report.html)";
+      md << " |\n";
     }
     md << "\nReplay one, with the same faults: `" << header.replay_command << "`\n\n";
   }

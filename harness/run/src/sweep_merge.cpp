@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -144,7 +145,13 @@ SweepOutput read_sweep_output(const std::string& dir) {
     if (seed < first_seed || seed - first_seed >= result.runs.size()) {
       throw ConfigError(summary_path, key + ".seed", std::to_string(seed) + " is not a seed of this sweep");
     }
-    result.runs[seed - first_seed].detail = field_of<std::string>(f, summary_path, "detail", key + ".detail");
+    SweepRun& run = result.runs[seed - first_seed];
+    run.detail = field_of<std::string>(f, summary_path, "detail", key + ".detail");
+    // A kept run's folder, named so the merged summary finds it wherever it is written: absolute.
+    if (f.contains("replay_dir")) {
+      const std::string kept = field_of<std::string>(f, summary_path, "replay_dir", key + ".replay_dir");
+      run.replay_dir = std::filesystem::absolute(std::filesystem::path(dir) / kept).lexically_normal().string();
+    }
   }
   return out;
 }

@@ -9,6 +9,7 @@
 
 #include "formation/common/pose2.h"
 #include "formation/common/velocity_command.h"
+#include "formation/control/control_diagnostics.h"
 #include "formation/control/leader_attraction.h"
 
 namespace harness {
@@ -41,6 +42,31 @@ struct PlanRecord {
   double time_s = 0.0;
   std::size_t replans = 0;                        ///< the count after this plan
   std::vector<Eigen::Vector2d> global_path_world_m;  ///< E*'s path, world [m]
+};
+
+/// What one robot's controller perceived and decided at a control cycle it ran, as the
+/// report's replay shows it (diagnostics.jsonl). Kept only when the scenario asks
+/// (Scenario::record_diagnostics). Points and segments in the robot frame, forces in world.
+struct RobotCycleRecord {
+  double time_s = 0.0;
+  std::size_t robot = 0;
+  formation::SafeStopReason safe_stop = formation::SafeStopReason::kNone;
+  bool giving_way = false;
+  bool stall_relief = false;
+  Eigen::Vector2d structure_world_N = Eigen::Vector2d::Zero();    ///< SD_i
+  Eigen::Vector2d environment_world_N = Eigen::Vector2d::Zero();  ///< E_i (followers)
+  Eigen::Vector2d attraction_world_N = Eigen::Vector2d::Zero();   ///< G_L (the leader)
+  Eigen::Vector2d total_world_N = Eigen::Vector2d::Zero();        ///< F_i or F_L, saturated
+  /// The scan's returns inside the security distance that the controller kept [m].
+  std::vector<Eigen::Vector2d> returns_robot_m;
+  /// The segments fitted to them [m].
+  std::vector<formation::LineSegment> segments_robot_m;
+};
+
+/// Where the walking people were at a control cycle (kept with RobotCycleRecord).
+struct PeopleSample {
+  double time_s = 0.0;
+  std::vector<Eigen::Vector2d> positions_world_m;
 };
 
 /// Figures of one robot over a run.
@@ -102,6 +128,10 @@ struct RunResult {
   std::vector<TrajectorySample> trajectory;
   std::vector<CycleSample> cycles;
   std::vector<PlanRecord> plans;
+  /// Per robot and control cycle it ran, in time order; empty unless recorded.
+  std::vector<RobotCycleRecord> robot_cycles;
+  /// Per control cycle, when the scenario has people and diagnostics are recorded.
+  std::vector<PeopleSample> people;
 };
 
 }  // namespace harness

@@ -18,6 +18,9 @@ struct SweepRun {
   double min_clearance_m = 0.0;
   double time_to_goal_s = -1.0;  ///< -1 when not reached
   double sim_time_s = 0.0;
+  /// Where the sweep kept this run's files and report (sweep --keep-failures): relative to
+  /// the sweep's directory, or a shard's path once merged; empty when not kept.
+  std::string replay_dir;
 };
 
 /// A sweep's runs, in seed order, and their counts.

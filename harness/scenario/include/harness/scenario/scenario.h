@@ -58,6 +58,10 @@ struct Scenario {
   /// Query every clearance, distance and continuous check at every step, skipping none a
   /// bound answers: slow, for confirming the bounded verification's verdict.
   bool verify_exhaustively = false;
+  /// Keep what each controller perceived and decided every cycle (RunResult::robot_cycles,
+  /// written as diagnostics.jsonl for the report's replay). Not a scenario key: `run` turns
+  /// it on, sweeps leave it off. It never changes the trajectory.
+  bool record_diagnostics = false;
   /// The paper's observations to check on the run, when the scenario names some.
   std::optional<ObservationSpec> observations;
 };
