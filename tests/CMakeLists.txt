@@ -100,6 +100,12 @@ if(FORMATION_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_sweep)
   set_tests_properties(SlurmShardedSweep PROPERTIES TIMEOUT 900)
 
+  # The run report's replay and the sweep report in headless chromium (python3-selenium).
+  add_test(NAME ReportInBrowser
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/report_browser_test.py
+                   $<TARGET_FILE:formation-harness> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+  set_tests_properties(ReportInBrowser PROPERTIES TIMEOUT 600)
+
   # Every Stage world and Player cfg in maps/ has its scenario's geometry (same image,
   # scale, start and goal): scripts/make-stage-pair --check regenerates them and compares.
   set(stage_pair_scenarios
