@@ -26,7 +26,9 @@
 
 #include "harness/observe/observations_output.h"
 #include "harness/observe/observe_run.h"
+#include "harness/run/diagnostics_output.h"
 #include "harness/run/experiment_runner.h"
+#include "harness/run/parallel_runs.h"
 #include "harness/run/run_outputs.h"
 #include "harness/run/sweep.h"
 #include "harness/run/sweep_merge.h"
@@ -57,15 +59,16 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
   return values;
 }
 
-// Draws report.md and report.html with scripts/make-report (Debian's python3 and
-// matplotlib), found beside an installed executable or in the source tree it was built
-// from. A missing script or interpreter is reported, and the run's verdict stands.
-void draw_report(const char* executable, const std::string& run_dir) {
+// Runs one of the report scripts (scripts/make-report, make-sweep-report, make-suite-report:
+// Debian's python3 and matplotlib) on `dir`, found beside an installed executable or in the
+// source tree it was built from. A missing script or a failing one is reported, and the
+// results already written stand.
+void draw_with_script(const char* executable, const char* script_name, const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code error;
   const fs::path self = fs::canonical(fs::path(executable), error);
-  const std::vector<fs::path> candidates{self.parent_path() / "../share/formation/scripts/make-report",
-                                         fs::path(FORMATION_SOURCE_DIR) / "scripts/make-report"};
+  const std::vector<fs::path> candidates{self.parent_path() / "../share/formation/scripts" / script_name,
+                                         fs::path(FORMATION_SOURCE_DIR) / "scripts" / script_name};
   for (const fs::path& script : candidates) {
     if (!fs::exists(script)) continue;
     const auto quoted = [](const std::string& s) {
@@ -73,14 +76,17 @@ void draw_report(const char* executable, const std::string& run_dir) {
       for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
       return q + "'";
     };
-    const std::string command = "/usr/bin/python3 " + quoted(script.string()) + " " + quoted(run_dir) + " > /dev/null";
+    const std::string command = "/usr/bin/python3 " + quoted(script.string()) + " " + quoted(dir) + " > /dev/null";
     if (std::system(command.c_str()) != 0) {
-      std::fprintf(stderr, "formation-harness: the report was not drawn (%s failed)\n", script.string().c_str());
+      std::fprintf(stderr, "formation-harness: %s failed on %s; nothing drawn\n", script.string().c_str(), dir.c_str());
     }
     return;
   }
-  std::fprintf(stderr, "formation-harness: scripts/make-report not found; no report drawn\n");
+  std::fprintf(stderr, "formation-harness: scripts/%s not found; nothing drawn\n", script_name);
 }
+
+// A run's report.md and report.html.
+void draw_report(const char* executable, const std::string& run_dir) { draw_with_script(executable, "make-report", run_dir); }
 
 // A progress bar on a terminal; nothing when standard error is not one.
 // Fault levels given on the command line, replacing the scenario's (negative or empty: keep).
@@ -172,13 +178,6 @@ std::string fault_flags_text(const FaultFlags& f) {
   return out.str();
 }
 
-void draw_sweep_report(const std::string& dir, const char* script_name = "make-sweep-report") {
-  const std::string script = std::string(FORMATION_SOURCE_DIR) + "/scripts/" + script_name;
-  if (!std::filesystem::exists(script)) return;
-  const std::string command = "/usr/bin/python3 '" + script + "' '" + dir + "' > /dev/null";
-  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "formation-harness: the sweep's plots were not drawn\n");
-}
-
 // Creates `out` unless it already holds one of `result_files` and `force` is off; says why
 // on standard error when it cannot. `what` names the results in the message.
 bool prepare_output_dir(const std::filesystem::path& out, const std::vector<std::string>& result_files, bool force,
@@ -198,17 +197,57 @@ bool prepare_output_dir(const std::filesystem::path& out, const std::vector<std:
   return true;
 }
 
-// Writes a run's files into `out`: trajectory.csv, metrics.json, observations.json when
-// the scenario names observations (returned), environment.bt on request. Throws
-// std::runtime_error when a file cannot be written.
+// Writes a run's files into `out`: trajectory.csv, metrics.json, diagnostics.jsonl when the
+// run recorded them, observations.json when the scenario names observations (returned),
+// environment.bt on request. Throws std::runtime_error when a file cannot be written.
 std::vector<harness::Observation> write_run_outputs(const harness::Scenario& scenario, const harness::RunResult& result,
                                                     const std::filesystem::path& out, bool write_octomap) {
   harness::write_trajectory_csv(result, scenario.formation.formation.robot_names, (out / "trajectory.csv").string());
   harness::write_metrics_json(result, (out / "metrics.json").string());
+  if (scenario.record_diagnostics) harness::write_diagnostics_jsonl(scenario, result, (out / "diagnostics.jsonl").string());
   if (write_octomap) harness::write_environment_octree(scenario.world_map, 2.0, (out / "environment.bt").string());
   std::vector<harness::Observation> observations = harness::observe_run(scenario, result);
   if (scenario.observations) harness::write_observations_json(observations, (out / "observations.json").string());
   return observations;
+}
+
+// Runs each failed seed of a sweep once more with diagnostics on and keeps its files and
+// report in out/failures/SEED/, naming the folder in its SweepRun. The run is the sweep's
+// own (recording never changes a trajectory): a different outcome is a fault, and throws.
+void keep_failed_runs(const char* executable, const harness::Scenario& base, const std::filesystem::path& out,
+                      unsigned jobs, harness::SweepResult* result) {
+  std::vector<harness::SweepRun*> failed;
+  for (harness::SweepRun& r : result->runs) {
+    if (r.outcome != harness::RunOutcome::kSuccess) failed.push_back(&r);
+  }
+  std::vector<std::string> errors(failed.size());
+  harness::run_in_parallel(
+      failed.size(), jobs,
+      [&](std::size_t i) {
+        harness::SweepRun& r = *failed[i];
+        harness::Scenario variant = base;
+        variant.seed = r.seed;
+        variant.record_diagnostics = true;
+        const harness::RunResult again = harness::run_scenario(variant);
+        if (again.outcome != r.outcome || again.sim_time_s != r.sim_time_s) {
+          errors[i] = "seed " + std::to_string(r.seed) + " ended otherwise when run again";
+          return;
+        }
+        const std::string folder = "failures/" + std::to_string(r.seed);
+        try {
+          std::filesystem::create_directories(out / folder);
+          write_run_outputs(variant, again, out / folder, false);
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+          return;
+        }
+        draw_report(executable, (out / folder).string());
+        r.replay_dir = folder;
+      },
+      nullptr);
+  for (const std::string& e : errors) {
+    if (!e.empty()) throw std::runtime_error(e);
+  }
 }
 
 void print_run_line(const harness::Scenario& scenario, const harness::RunResult& result) {
@@ -277,6 +316,9 @@ int main(int argc, char** argv) {
                 "verify with every FCL query at every step, none skipped on a bound (slow; confirms a verdict)");
   bool no_report = false;
   run->add_flag("--no-report", no_report, "do not draw report.md and report.html (scripts/make-report)");
+  bool no_diagnostics = false;
+  run->add_flag("--no-diagnostics", no_diagnostics,
+                "do not record diagnostics.jsonl (the report then replays poses, links and plans only)");
   bool write_octomap = false;
   run->add_flag("--octomap", write_octomap, "also write the environment as an OctoMap (environment.bt, for octovis)");
   FaultFlags run_faults;
@@ -295,6 +337,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs", jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(1, 256));
   sweep->add_option("--out", sweep_out, "directory for summary.json, summary.md, runs.csv and plots")->required();
   sweep->add_flag("--force", sweep_force, "overwrite a summary already in --out");
+  bool keep_failures = false;
+  sweep->add_flag("--keep-failures", keep_failures,
+                  "run every seed that failed once more, recording diagnostics, and keep its files and report in "
+                  "failures/SEED/ (linked from summary.html)");
   bool sweep_check_only = false;
   sweep->add_flag("--check-only", sweep_check_only, "check the scenario and the options, and run nothing");
   FaultFlags sweep_faults;
@@ -415,6 +461,7 @@ int main(int argc, char** argv) {
     try {
       for (const std::string& path : reproduce_scenarios) {
         scenarios.push_back(harness::load_scenario(path));
+        scenarios.back().record_diagnostics = true;
         if (!scenarios.back().observations) {
           throw formation::ConfigError(path, "observations", "missing: reproduce checks a scenario's observations");
         }
@@ -478,7 +525,7 @@ int main(int argc, char** argv) {
       std::cerr << "formation-harness: " << e.what() << "\n";
       return 2;
     }
-    draw_sweep_report(out.string(), "make-suite-report");
+    draw_with_script(argv[0], "make-suite-report", out.string());
     std::vector<const harness::SuiteCaseResult*> all;
     for (const harness::SuiteCaseResult& r : result.cases) all.push_back(&r);
     const harness::SuiteCounts c = harness::count(all);
@@ -508,7 +555,7 @@ int main(int argc, char** argv) {
       std::cerr << "formation-harness: " << e.what() << "\n";
       return 2;
     }
-    draw_sweep_report(out.string());
+    draw_with_script(argv[0], "make-sweep-report", out.string());
     const harness::SweepResult& result = merged.result;
     std::printf("%s: %zu shards, %zu runs (seeds %llu-%llu): %zu successes, %zu graceful stops, %zu timeouts, "
                 "%zu collisions (%.1f %% success)\n",
@@ -537,19 +584,30 @@ int main(int argc, char** argv) {
     const fs::path out(sweep_out);
     if (!prepare_output_dir(out, {"summary.json"}, sweep_force, "a summary")) return 2;
     const bool terminal = ::isatty(STDERR_FILENO) != 0;
-    const harness::SweepResult result = harness::run_sweep(
+    harness::SweepResult result = harness::run_sweep(
         base, first_seed, sweep_seeds, jobs,
         terminal ? std::function<void(std::size_t, std::size_t)>(
                        [](std::size_t done, std::size_t count) { show_progress(static_cast<double>(done) / count); })
                  : nullptr);
     const std::string replay = "formation-harness run " + base.source + " --seed SEED --out DIR" + fault_flags_text(sweep_faults);
+    // A failure to keep a failed run is reported, and the sweep's summary is written all the same.
+    bool kept_all = true;
+    if (keep_failures) {
+      try {
+        keep_failed_runs(argv[0], base, out, jobs, &result);
+      } catch (const std::exception& e) {
+        std::cerr << "formation-harness: keeping the failed runs: " << e.what() << "\n";
+        kept_all = false;
+      }
+    }
     try {
       harness::write_sweep_summary(result, harness::sweep_header(base, jobs, replay), out.string());
     } catch (const std::exception& e) {
       std::cerr << "formation-harness: " << e.what() << "\n";
       return 2;
     }
-    draw_sweep_report(out.string());
+    draw_with_script(argv[0], "make-sweep-report", out.string());
+    if (!kept_all) return 2;
     std::printf("%s: %zu runs: %zu successes, %zu graceful stops, %zu timeouts, %zu collisions (%.1f %% success) in %.1f s\n",
                 base.name.c_str(), result.runs.size(), result.successes, result.graceful_stops, result.timeouts,
                 result.collisions, 100.0 * result.success_rate(), result.wall_time_s);
@@ -596,6 +654,7 @@ int main(int argc, char** argv) {
   }
   if (no_verify) scenario.verify = false;
   scenario.verify_exhaustively = exhaustive;
+  scenario.record_diagnostics = !no_diagnostics;
 
   namespace fs = std::filesystem;
   const fs::path out(out_dir);
