@@ -93,9 +93,10 @@ def pack(metrics, rows, run_dir):
     if metrics.get("min_clearance_m") is not None and at:
         doc["closest"] = {"x_m": at["x_m"], "y_m": at["y_m"], "time_s": at["time_s"], "robot": at["robot"],
                           "clearance_m": metrics["min_clearance_m"]}
-    if metrics.get("collision_free") is False:
-        doc["contact"] = {"description": metrics.get("collision", ""),
-                          "x_m": at.get("x_m"), "y_m": at.get("y_m"), "time_s": metrics.get("sim_time_s")}
+    contact = metrics.get("collision_at")
+    if metrics.get("collision_free") is False and contact:
+        doc["contact"] = {"description": metrics.get("collision", ""), "x_m": contact["x_m"], "y_m": contact["y_m"],
+                          "time_s": contact["time_s"]}
     if diagnostics:
         doc["plans"] = [{"time_ms": round(p["t"] * 1000.0), "replans": p["replans"],
                          "path_dcm": differences(centimetres(p["path_world_m"]))} for p in diagnostics["plan"]]

@@ -88,6 +88,10 @@ TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   EXPECT_FALSE(r.collision_free);
   EXPECT_NE(r.collision_description.find("leader"), std::string::npos) << r.collision_description;
   EXPECT_EQ(r.min_clearance_m, 0.0);
+  // The contact is placed where the leader stopped, at the step the run stopped on.
+  EXPECT_DOUBLE_EQ(r.collision_time_s, r.sim_time_s);
+  EXPECT_NEAR((r.collision_where_m - r.trajectory.back().pose.translation_m).norm(), 0.0, 1.0);
+  EXPECT_EQ(r.trajectory.back().time_s, r.sim_time_s);
   // With the limit, the leader's own scan stops it short of the wall.
   scenario.formation.controller.governor.braking_limit.enabled = true;
   const RunResult braked = run_scenario(scenario);

@@ -31,10 +31,13 @@ MotionVerifier::MotionVerifier(const formation::OccupancyMap& map, const std::ve
   }
 }
 
-void MotionVerifier::record_contact(const std::string& description, RunResult* result) const {
+void MotionVerifier::record_contact(const std::string& description, const Eigen::Vector2d& where_world_m, double time_s,
+                                    RunResult* result) const {
   if (!result->collision_free) return;
   result->collision_free = false;
   result->collision_description = description;
+  result->collision_where_m = where_world_m;
+  result->collision_time_s = time_s;
 }
 
 void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const std::vector<OrientedBox>& after,
@@ -89,7 +92,8 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
     }
     if (hit) {
       const char* what = nearest_person <= 0.0 ? "a person" : "a wall";
-      record_contact("robot '" + names_[k] + "' touched " + what + " at t = " + std::to_string(time_s) + " s", result);
+      record_contact("robot '" + names_[k] + "' touched " + what + " at t = " + std::to_string(time_s) + " s",
+                     after[k].T_world_box.translation_m, time_s, result);
     }
   }
   for (std::size_t a = 0; a < n; ++a) {
@@ -114,7 +118,7 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
       }
       if (hit) {
         record_contact("robots '" + names_[a] + "' and '" + names_[b] + "' touched at t = " + std::to_string(time_s) + " s",
-                       result);
+                       0.5 * (after[a].T_world_box.translation_m + after[b].T_world_box.translation_m), time_s, result);
       }
     }
   }

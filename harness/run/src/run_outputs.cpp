@@ -58,6 +58,11 @@ void write_metrics_json(const RunResult& r, const std::string& path) {
   j["time_to_goal_s"] = r.goal_reached ? nlohmann::ordered_json(r.time_to_goal_s) : nlohmann::ordered_json(nullptr);
   j["leader_status"] = formation::to_string(r.leader_status);
   j["collision"] = r.collision_description;
+  if (!r.collision_free) {
+    j["collision_at"] = {{"time_s", r.collision_time_s}, {"x_m", r.collision_where_m.x()}, {"y_m", r.collision_where_m.y()}};
+  } else {
+    j["collision_at"] = nullptr;
+  }
   if (r.leader_blockage) {
     const formation::PlanBlockage& b = *r.leader_blockage;
     j["planner_blockage"] = {{"kind", formation::to_string(b.kind)},

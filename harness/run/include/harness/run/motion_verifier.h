@@ -56,7 +56,10 @@ class MotionVerifier {
     double lower_m() const { return measured_m - moved_since_m; }
   };
 
-  void record_contact(const std::string& description, RunResult* result) const;
+  /// Keeps the run's first contact: what touched, where (a robot's centre, or the middle
+  /// between two robots' centres, world [m]) and when [s].
+  void record_contact(const std::string& description, const Eigen::Vector2d& where_world_m, double time_s,
+                      RunResult* result) const;
 
   CollisionWorld collision_;
   std::vector<std::string> names_;

@@ -112,8 +112,11 @@ struct RunResult {
   double min_clearance_time_s = 0.0;
   std::string min_clearance_robot;
   double min_inter_robot_distance_m = 0.0;
-  /// The first collision, when there was one.
+  /// The first collision, when there was one: what touched, where (the robot's centre, or
+  /// the middle between two robots) and when.
   std::string collision_description;
+  Eigen::Vector2d collision_where_m = Eigen::Vector2d::Zero();
+  double collision_time_s = 0.0;
   double formation_error_rms_m = 0.0;
   double formation_error_final_m = 0.0;
   std::vector<RobotFigures> robots;
