@@ -1,5 +1,6 @@
 // The harness end to end: a run of the default scenario is collision-free, reaches the
 // goal and is reproducible from its seed; a leader driven straight into a wall is caught.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -90,8 +91,11 @@ TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   EXPECT_EQ(r.min_clearance_m, 0.0);
   // The contact is placed where the leader stopped, at the step the run stopped on.
   EXPECT_DOUBLE_EQ(r.collision_time_s, r.sim_time_s);
-  EXPECT_NEAR((r.collision_where_m - r.trajectory.back().pose.translation_m).norm(), 0.0, 1.0);
-  EXPECT_EQ(r.trajectory.back().time_s, r.sim_time_s);
+  const auto leader_last = std::find_if(r.trajectory.rbegin(), r.trajectory.rend(),
+                                        [&](const TrajectorySample& s) { return s.robot == scenario.formation.formation.leader; });
+  ASSERT_NE(leader_last, r.trajectory.rend());
+  EXPECT_EQ(leader_last->time_s, r.sim_time_s);
+  EXPECT_LT((r.collision_where_m - leader_last->pose.translation_m).norm(), 1e-9);
   // With the limit, the leader's own scan stops it short of the wall.
   scenario.formation.controller.governor.braking_limit.enabled = true;
   const RunResult braked = run_scenario(scenario);

@@ -113,6 +113,28 @@ TEST_F(SweepMerge, TwoShardsEqualOneSweepInEveryCountAndPerSeed) {
   EXPECT_EQ(reread.header.faults_json, one.header.faults_json);
 }
 
+// A failed run a shard kept (sweep --keep-failures) stays linked from the merged summary,
+// by an absolute path to the shard's folder, wherever the merged summary is written.
+TEST_F(SweepMerge, AKeptFailedRunStaysFoundFromTheMergedSummary) {
+  SweepResult first = runs(5, 4), second = runs(9, 4);
+  ASSERT_NE(second.runs[1].outcome, RunOutcome::kSuccess);
+  second.runs[1].replay_dir = "failures/" + std::to_string(second.runs[1].seed);
+  const std::string b = write("b", second, header(1));
+  fs::create_directories(fs::path(b) / second.runs[1].replay_dir);
+  const SweepOutput merged =
+      merge_sweep_outputs({read_sweep_output(write("a", first, header(1))), read_sweep_output(b)});
+  const SweepRun& kept = merged.result.runs[5];
+  ASSERT_EQ(kept.seed, second.runs[1].seed);
+  EXPECT_TRUE(fs::path(kept.replay_dir).is_absolute()) << kept.replay_dir;
+  EXPECT_TRUE(fs::is_directory(kept.replay_dir)) << kept.replay_dir;
+  for (const SweepRun& r : merged.result.runs) {
+    if (r.seed != kept.seed) EXPECT_TRUE(r.replay_dir.empty()) << r.seed;
+  }
+  // Written and read again, the merged summary names the same folder.
+  const SweepOutput reread = read_sweep_output(write("merged", merged.result, merged.header));
+  EXPECT_TRUE(fs::equivalent(reread.result.runs[5].replay_dir, kept.replay_dir));
+}
+
 void expect_refused(const std::vector<SweepOutput>& shards, const std::string& field, const std::string& words) {
   try {
     merge_sweep_outputs(shards);
