@@ -88,7 +88,6 @@ void draw_with_script(const char* executable, const char* script_name, const std
 // A run's report.md and report.html.
 void draw_report(const char* executable, const std::string& run_dir) { draw_with_script(executable, "make-report", run_dir); }
 
-// A progress bar on a terminal; nothing when standard error is not one.
 // Fault levels given on the command line, replacing the scenario's (negative or empty: keep).
 struct FaultFlags {
   double laser_noise_m = -1.0, scan_drop = -1.0, spurious = -1.0, drift = -1.0, radio_latency_ms = -1.0, radio_loss = -1.0;
@@ -263,6 +262,7 @@ void print_run_line(const harness::Scenario& scenario, const harness::RunResult&
   }
 }
 
+// A progress bar on a terminal; nothing when standard error is not one.
 void show_progress(double fraction) {
   static int last = -1;
   const int percent = static_cast<int>(100.0 * fraction);
@@ -607,10 +607,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     draw_with_script(argv[0], "make-sweep-report", out.string());
-    if (!kept_all) return 2;
     std::printf("%s: %zu runs: %zu successes, %zu graceful stops, %zu timeouts, %zu collisions (%.1f %% success) in %.1f s\n",
                 base.name.c_str(), result.runs.size(), result.successes, result.graceful_stops, result.timeouts,
                 result.collisions, 100.0 * result.success_rate(), result.wall_time_s);
+    if (!kept_all) return 2;
     return result.collisions == 0 ? 0 : 1;
   }
 

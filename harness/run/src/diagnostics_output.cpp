@@ -7,12 +7,20 @@
 namespace harness {
 namespace {
 
-// Appends formatted text to `out`.
+// Appends formatted text to `out`, however long it comes out.
 template <typename... Args>
 void append(std::string* out, const char* format, Args... args) {
   char buffer[160];
   const int n = std::snprintf(buffer, sizeof buffer, format, args...);
-  out->append(buffer, static_cast<std::size_t>(n));
+  if (n < 0) throw std::runtime_error("diagnostics.jsonl: a value could not be formatted");
+  if (static_cast<std::size_t>(n) < sizeof buffer) {
+    out->append(buffer, static_cast<std::size_t>(n));
+    return;
+  }
+  const std::size_t at = out->size();
+  out->resize(at + static_cast<std::size_t>(n) + 1);
+  std::snprintf(&(*out)[at], static_cast<std::size_t>(n) + 1, format, args...);
+  out->resize(at + static_cast<std::size_t>(n));
 }
 
 void append_quoted(std::string* out, const std::string& text) {
