@@ -241,6 +241,9 @@
       const stop = run.safe_stop_names[c.safe_stop[j]];
       facts += "; " + (c.returns_dcm[j].length / 2) + " returns, " + (s.length / 4) + " segments";
       if (shown.length) facts += "; forces: " + shown.join(", ");
+      const bound = (value, scale, unit) => (value === null ? "clear" : (value / scale).toFixed(2) + " " + unit);
+      facts += "; braking limit: free ahead " + bound(c.free_ahead_cm[j], 100, "m") + ", turn left " +
+        bound(c.free_left_mrad[j], 1000, "rad") + ", right " + bound(c.free_right_mrad[j], 1000, "rad");
       if (stop !== "none") facts += "; safe stop: " + stop;
       if (c.giving_way[j]) facts += "; giving way";
       if (c.stall_relief[j]) facts += "; stall relief";

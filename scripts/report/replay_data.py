@@ -105,6 +105,7 @@ def pack(metrics, rows, run_dir):
                          "positions_cm": [centimetres(p["positions_world_m"]) for p in diagnostics["people"]]}
         stops = [SAFE_STOP_NONE]
         per_robot = [{"time_ms": [], "structure_cN": [], "environment_cN": [], "attraction_cN": [], "total_cN": [],
+                      "free_ahead_cm": [], "free_left_mrad": [], "free_right_mrad": [],
                       "returns_dcm": [], "segments_cm": [], "safe_stop": [], "giving_way": [], "stall_relief": []}
                      for _ in names]
         for c in diagnostics["cycle"]:
@@ -112,6 +113,11 @@ def pack(metrics, rows, run_dir):
             r["time_ms"].append(round(c["t"] * 1000.0))
             for key in ("structure", "environment", "attraction", "total"):
                 r[key + "_cN"] += centimetres(c[key + "_world_N"])
+            for key, source, scale in (("free_ahead_cm", "free_distance_ahead_m", 100.0),
+                                       ("free_left_mrad", "free_turn_left_rad", 1000.0),
+                                       ("free_right_mrad", "free_turn_right_rad", 1000.0)):
+                value = c.get(source)
+                r[key].append(None if value is None else round(value * scale))
             r["returns_dcm"].append(differences(centimetres(c["returns_robot_m"])))
             r["segments_cm"].append([v for s in c["segments_robot_m"] for v in centimetres(s)])
             if c["safe_stop"] not in stops:

@@ -235,6 +235,8 @@ def check_picked_robot(driver, diagnostics, names, t_s):
               "%s at t = %.1f s shows %d returns, its controller kept %d" % (name, t_s, d.count("M"), len(record["returns_robot_m"]) // 2))
         check(segments.count("M") == len(record["segments_robot_m"]),
               "%s at t = %.1f s shows %d segments, its controller fitted %d" % (name, t_s, segments.count("M"), len(record["segments_robot_m"])))
+        check("braking limit: free ahead" in driver.find_element("id", "replay-readout").text,
+              "%s at t = %.1f s: the readout does not show the braking limit's bounds" % (name, t_s))
         visible = driver.execute_script(
             "return document.querySelectorAll('#replay-forces line[visibility=visible]').length")
         check(visible >= 1, "%s at t = %.1f s shows no force arrow" % (name, t_s))

@@ -1,5 +1,6 @@
 #include "harness/run/diagnostics_output.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -94,6 +95,17 @@ void append_cycle(std::string* out, const RobotCycleRecord& r, const std::vector
   append_vector(out, "environment_world_N", r.environment_world_N, "%.3f");
   append_vector(out, "attraction_world_N", r.attraction_world_N, "%.3f");
   append_vector(out, "total_world_N", r.total_world_N, "%.3f");
+  // JSON has no infinity: an unbounded way or turn is null.
+  const auto append_bound = [&](const char* key, double value) {
+    if (std::isfinite(value)) {
+      append(out, ",\"%s\":%.3f", key, value);
+    } else {
+      append(out, ",\"%s\":null", key);
+    }
+  };
+  append_bound("free_distance_ahead_m", r.free_distance_ahead_m);
+  append_bound("free_turn_left_rad", r.free_turn_left_rad);
+  append_bound("free_turn_right_rad", r.free_turn_right_rad);
   *out += ",\"returns_robot_m\":";
   append_points(out, r.returns_robot_m);
   *out += ",\"segments_robot_m\":[";

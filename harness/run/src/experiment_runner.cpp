@@ -34,6 +34,9 @@ RobotCycleRecord cycle_record(double now_s, formation::RobotIndex robot, const f
   r.environment_world_N = diag.environment_world_N;
   r.attraction_world_N = diag.is_leader ? diag.attraction.force_world_N : Eigen::Vector2d::Zero();
   r.total_world_N = diag.total_world_N;
+  r.free_distance_ahead_m = diag.free_distance_ahead_m;
+  r.free_turn_left_rad = diag.free_turn_left_rad;
+  r.free_turn_right_rad = diag.free_turn_right_rad;
   r.returns_robot_m = diag.scan.kept.points_robot_m;
   r.segments_robot_m = diag.scan.segments_robot;
   return r;

@@ -77,7 +77,7 @@ TEST_F(DiagnosticsFile, HoldsEveryCycleOfEveryRobotWithWhatItsControllerUsed) {
   for (const TrajectorySample& s : r.trajectory) {
     force_by_cycle[{std::lround(s.time_s * 1000.0), header["robots"][s.robot].get<std::string>()}] = s.force_N;
   }
-  std::size_t cycles = 0, plans = 0, with_returns = 0, with_segments = 0;
+  std::size_t cycles = 0, plans = 0, with_returns = 0, with_segments = 0, bounded = 0;
   double last_t = -1.0;
   while (std::getline(in, line)) {
     const nlohmann::json record = nlohmann::json::parse(line);
@@ -102,6 +102,12 @@ TEST_F(DiagnosticsFile, HoldsEveryCycleOfEveryRobotWithWhatItsControllerUsed) {
       EXPECT_LE(std::hypot(returns[k].get<double>(), returns[k + 1].get<double>()),
                 scenario_.formation.scan.security_distance_m + 1e-3);
     }
+    // The braking limit's bounds: a length or angle, or null where nothing bounds them.
+    for (const char* key : {"free_distance_ahead_m", "free_turn_left_rad", "free_turn_right_rad"}) {
+      ASSERT_TRUE(record.contains(key)) << key;
+      if (!record[key].is_null()) EXPECT_GE(record[key].get<double>(), 0.0) << key;
+      bounded += record[key].is_null() ? 0 : 1;
+    }
     with_returns += returns.empty() ? 0 : 1;
     with_segments += record["segments_robot_m"].empty() ? 0 : 1;
   }
@@ -109,6 +115,7 @@ TEST_F(DiagnosticsFile, HoldsEveryCycleOfEveryRobotWithWhatItsControllerUsed) {
   EXPECT_EQ(plans, r.plans.size());
   EXPECT_GT(with_returns, cycles / 4);
   EXPECT_GT(with_segments, cycles / 4);
+  EXPECT_GT(bounded, cycles / 4);  // in the narrowing, walls bound the way and the turns
 }
 
 TEST_F(DiagnosticsFile, TheSameRunWritesTheSameFile) {

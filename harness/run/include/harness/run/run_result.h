@@ -57,6 +57,11 @@ struct RobotCycleRecord {
   Eigen::Vector2d environment_world_N = Eigen::Vector2d::Zero();  ///< E_i (followers)
   Eigen::Vector2d attraction_world_N = Eigen::Vector2d::Zero();   ///< G_L (the leader)
   Eigen::Vector2d total_world_N = Eigen::Vector2d::Zero();        ///< F_i or F_L, saturated
+  /// What the braking limit saw (ControlDiagnostics): the free way ahead [m] and how far
+  /// the robot could turn on the spot to the left and right [rad], +inf when unbounded.
+  double free_distance_ahead_m = 0.0;
+  double free_turn_left_rad = 0.0;
+  double free_turn_right_rad = 0.0;
   /// The scan's returns inside the security distance that the controller kept [m].
   std::vector<Eigen::Vector2d> returns_robot_m;
   /// The segments fitted to them [m].
