@@ -20,6 +20,9 @@
 
 namespace {
 
+// How often the driver logs its own timing (DriverTiming), on its clock [s].
+constexpr double kTimingLogPeriod_s = 10.0;
+
 using formation::driver::DriverCore;
 using formation::driver::DriverCycle;
 using formation::driver::PlayerLaserScan;
@@ -62,7 +65,6 @@ class FormationDriver : public ThreadedDriver {
   void SendVelocity(double v_mps, double w_radps);
 
   std::unique_ptr<DriverCore> core_;
-  double control_period_s_ = 0.1;
   // Provided.
   player_devaddr_t position_addr_{};
   player_devaddr_t used_laser_addr_{};
@@ -96,7 +98,6 @@ FormationDriver::FormationDriver(ConfigFile* cf, int section) : ThreadedDriver(c
     return;
   }
   const formation::driver::DriverOptions& options = core_->options();
-  control_period_s_ = options.formation.controller.control_period_s;
 
   if (cf->ReadDeviceAddr(&position_addr_, section, "provides", PLAYER_POSITION2D_CODE, -1, nullptr) != 0 ||
       AddInterface(position_addr_) != 0) {
@@ -332,17 +333,22 @@ void FormationDriver::PublishCycle(const DriverCycle& cycle) {
 }
 
 void FormationDriver::Main() {
-  double next_cycle_s = 0.0;
   formation::SafeStopReason reported = formation::SafeStopReason::kNone;
+  double timing_logged_s = 0.0;
   for (;;) {
-    usleep(5000);
+    usleep(2000);
     pthread_testcancel();
     ProcessMessages();
     double now_s = 0.0;
     GlobalTime->GetTimeDouble(&now_s);
-    if (now_s < next_cycle_s) continue;
-    next_cycle_s = now_s + control_period_s_;
+    // Paced by the laser's data (DriverCore::cycle_due); the clock only while it is silent.
+    if (!core_->cycle_due(now_s)) continue;
     last_cycle_ = core_->cycle(now_s);
+    // The driver's own timing, every kTimingLogPeriod_s of its clock (Player's message level 1).
+    if (now_s - timing_logged_s >= kTimingLogPeriod_s) {
+      timing_logged_s = now_s;
+      PLAYER_MSG2(1, "formation: '%s' %s", core_->options().robot_name.c_str(), core_->take_timing().describe().c_str());
+    }
     active_ = last_cycle_.active;
     if (active_) SendVelocity(last_cycle_.command.px, last_cycle_.command.pa);
     if (last_cycle_.safe_stop != reported) {

@@ -41,6 +41,7 @@
 #define PLAYER_WARN1(msg, a) std::fprintf(stderr, "warning: " msg "\n", a)
 #define PLAYER_WARN2(msg, a, b) std::fprintf(stderr, "warning: " msg "\n", a, b)
 #define PLAYER_MSG1(level, msg, a) std::fprintf(stderr, msg "\n", a)
+#define PLAYER_MSG2(level, msg, a, b) std::fprintf(stderr, msg "\n", a, b)
 
 typedef struct player_devaddr {
   uint32_t host;

@@ -261,8 +261,9 @@ TEST(DriverAdapter, ALeaderDrivesToACommandedGoalRepliesWithItsWaypointsAndBrake
     EXPECT_GT(r.as<player_planner_waypoints_req_t>().waypoints_distance, 11.0);
   }
 
-  // The laser falls silent: past the scan timeout (0.5 s) the leader brakes to rest.
-  for (int k = 0; k < 25; ++k) ASSERT_TRUE(cycles.run(now_s += 0.1, false));
+  // The laser falls silent: the driver cycles on its clock (every 1.5 periods, so each
+  // 0.2 s step makes one), and past the scan timeout (0.5 s) the leader brakes to rest.
+  for (int k = 0; k < 15; ++k) ASSERT_TRUE(cycles.run(now_s += 0.2, false));
   commands = velocity_commands();
   EXPECT_EQ(commands.back().as<player_position2d_cmd_vel_t>().vel.px, 0.0);
   EXPECT_EQ(commands.back().as<player_position2d_cmd_vel_t>().vel.pa, 0.0);

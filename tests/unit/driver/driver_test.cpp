@@ -161,6 +161,53 @@ TEST(DriverCore, LeaderIsIdleUntilAGoalThenDrivesToIt) {
   EXPECT_GT(v, 0.05);  // forward, towards the goal along +x
 }
 
+// The driver's cycle follows its laser: each new scan, spaced by at least three quarters
+// of a control period, makes a cycle due; the clock makes one only after 1.5 periods
+// without a scan. Its timing says how the cycles went.
+TEST(DriverCore, CyclesArePacedByTheLaserAndByTheClockOnlyWhileItIsSilent) {
+  DriverCore core(parse_driver_options(block("leader")));
+  const auto scan_at = [&](double t) { core.on_scan(t, corridor_scan(), Pose2{}); };
+  EXPECT_TRUE(core.cycle_due(0.0));  // the first cycle runs at once
+  scan_at(0.0);
+  core.cycle(0.0);
+  EXPECT_FALSE(core.cycle_due(0.1));   // no new scan yet
+  EXPECT_FALSE(core.cycle_due(0.149));
+  scan_at(0.1);
+  EXPECT_TRUE(core.cycle_due(0.1));    // the next scan, a period on
+  core.cycle(0.1);
+  scan_at(0.16);                       // a scan too soon after the last cycle's
+  EXPECT_FALSE(core.cycle_due(0.16));
+  EXPECT_TRUE(core.cycle_due(0.25));   // the laser silent for 1.5 periods: the clock
+  core.cycle(0.25);
+  const DriverTiming timing = core.take_timing();
+  EXPECT_EQ(timing.cycles, 3u);
+  EXPECT_EQ(timing.without_new_scan, 0u);  // the third cycle took the 0.16 s scan
+  EXPECT_NEAR(timing.max_period_s, 0.15, 1e-9);
+  EXPECT_NEAR(timing.mean_period_s, 0.125, 1e-9);
+  EXPECT_NEAR(timing.max_scan_age_s, 0.09, 1e-9);
+  EXPECT_GT(timing.max_compute_s, 0.0);
+  EXPECT_EQ(core.take_timing().cycles, 0u);  // taken: the count starts again
+  core.cycle(0.4);  // no scan since: counted as a cycle without one
+  EXPECT_EQ(core.take_timing().without_new_scan, 1u);
+
+  // A 300 ms control period under a 10 Hz laser: every third scan.
+  DriverOptions slow = parse_driver_options(block("leader"));
+  slow.formation.controller.control_period_s = 0.3;
+  DriverCore paced(slow);
+  paced.on_scan(0.0, corridor_scan(), Pose2{});
+  paced.cycle(0.0);
+  int cycles = 0;
+  for (int k = 1; k <= 30; ++k) {
+    const double t = 0.1 * k;
+    paced.on_scan(t, corridor_scan(), Pose2{});
+    if (paced.cycle_due(t)) {
+      paced.cycle(t);
+      ++cycles;
+    }
+  }
+  EXPECT_EQ(cycles, 10);
+}
+
 // The planning leader's laser goes quiet: once its last scan is older than scan_timeout
 // (0.5 s) the planner gets none and asks to stop, and the leader brakes; it drives on when
 // scans come again.

@@ -1,6 +1,8 @@
 #include "formation/driver/driver_core.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <limits>
 
 #include "formation/control/straight_line_attraction.h"
@@ -74,7 +76,71 @@ void DriverCore::set_goal(const GoalPose& goal) {
   cycle_.attraction()->set_goal(goal.position_world_m);
 }
 
+namespace {
+
+// The scan-paced rule's fractions of the control period (DriverCore::cycle_due).
+constexpr double kScanSpacingOfPeriod = 0.75;
+constexpr double kSilentLaserPeriods = 1.5;
+
+}  // namespace
+
+std::string DriverTiming::describe() const {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu cycles (%zu without a new scan): period %.0f ms mean, %.0f max; scan age %.0f ms mean, %.0f max; "
+                "compute %.1f ms mean, %.1f max",
+                cycles, without_new_scan, 1000.0 * mean_period_s, 1000.0 * max_period_s, 1000.0 * mean_scan_age_s,
+                1000.0 * max_scan_age_s, 1000.0 * mean_compute_s, 1000.0 * max_compute_s);
+  return line;
+}
+
+bool DriverCore::cycle_due(double now_s) const {
+  const double period_s = options_.formation.controller.control_period_s;
+  if (!last_cycle_s_) return true;
+  const bool new_scan = scan_ && (!last_cycle_scan_stamp_s_ ||
+                                  scan_->stamp_s - *last_cycle_scan_stamp_s_ >= kScanSpacingOfPeriod * period_s - 1e-9);
+  return new_scan || now_s - *last_cycle_s_ >= kSilentLaserPeriods * period_s - 1e-9;
+}
+
+DriverTiming DriverCore::take_timing() {
+  DriverTiming t = timing_;
+  if (periods_ > 0) t.mean_period_s = period_sum_s_ / static_cast<double>(periods_);
+  if (aged_scans_ > 0) t.mean_scan_age_s = scan_age_sum_s_ / static_cast<double>(aged_scans_);
+  if (t.cycles > 0) t.mean_compute_s = compute_sum_s_ / static_cast<double>(t.cycles);
+  timing_ = DriverTiming{};
+  period_sum_s_ = scan_age_sum_s_ = compute_sum_s_ = 0.0;
+  periods_ = aged_scans_ = 0;
+  return t;
+}
+
 DriverCycle DriverCore::cycle(double now_s) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  // Pacing and timing: what this cycle's clock and scan were.
+  const bool new_scan = scan_ && (!last_cycle_scan_stamp_s_ || scan_->stamp_s > *last_cycle_scan_stamp_s_);
+  if (last_cycle_s_) {
+    const double period_s = now_s - *last_cycle_s_;
+    period_sum_s_ += period_s;
+    ++periods_;
+    timing_.max_period_s = std::max(timing_.max_period_s, period_s);
+  }
+  if (scan_) {
+    const double age_s = now_s - scan_->stamp_s;
+    scan_age_sum_s_ += age_s;
+    ++aged_scans_;
+    timing_.max_scan_age_s = std::max(timing_.max_scan_age_s, age_s);
+    last_cycle_scan_stamp_s_ = scan_->stamp_s;
+  }
+  last_cycle_s_ = now_s;
+  ++timing_.cycles;
+  if (!new_scan) ++timing_.without_new_scan;
+  DriverCycle result = run_cycle(now_s);
+  const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  compute_sum_s_ += compute_s;
+  timing_.max_compute_s = std::max(timing_.max_compute_s, compute_s);
+  return result;
+}
+
+DriverCycle DriverCore::run_cycle(double now_s) {
   DriverCycle result;
   // A leader without a goal is idle; a follower drives once it knows where it is and has
   // heard from a teammate.

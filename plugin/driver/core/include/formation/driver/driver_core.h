@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "formation/control/robot_cycle.h"
@@ -45,6 +46,23 @@ struct DriverCycle {
   bool plan_valid = false;
 };
 
+/// How the driver's cycles went, over a stretch of them (DriverCore::timing): for its log,
+/// where a shared computer or a Stage running faster than the drivers shows.
+struct DriverTiming {
+  std::size_t cycles = 0;
+  /// Cycles run on the clock because no new scan came (the laser silent or late).
+  std::size_t without_new_scan = 0;
+  /// Time between consecutive cycles on the driver's clock [s], mean and largest.
+  double mean_period_s = 0.0, max_period_s = 0.0;
+  /// The scan's age when its cycle ran (clock minus the scan's stamp) [s], mean and largest.
+  double mean_scan_age_s = 0.0, max_scan_age_s = 0.0;
+  /// Wall time one cycle of the stack took [s], mean and largest.
+  double mean_compute_s = 0.0, max_compute_s = 0.0;
+
+  /// One line for the driver's log, in milliseconds.
+  std::string describe() const;
+};
+
 /// The formation stack as a Player driver sees it, without Player: data in Player's
 /// units and conventions go in, one control cycle comes out. The Player adapter
 /// (plugin/driver/player) only moves messages between Player and this class; tests drive
@@ -71,12 +89,23 @@ class DriverCore {
   void set_goal(const GoalPose& goal);
   const std::optional<GoalPose>& goal() const { return goal_; }
 
+  /// Whether a control cycle is due at `now_s` [s]: the driver is paced by its laser, as
+  /// Player's nd and vfh drivers are, so its cycle sees each scan fresh however fast the
+  /// world (Stage headless, a busy computer) runs. Due once a scan has come whose stamp is at
+  /// least three quarters of a control period after the one the last cycle used (a 10 Hz
+  /// laser under a 300 ms period: every third scan); and, with no new scan, 1.5 periods
+  /// after the last cycle, so the stack still runs, and brakes, while the laser is silent.
+  bool cycle_due(double now_s) const;
   /// Runs one control cycle at `now_s`.
   DriverCycle cycle(double now_s);
+  /// How the cycles since the last take_timing() went; resets the count.
+  DriverTiming take_timing();
   /// What the last cycle's controller computed (for logs and tests).
   const ControlDiagnostics& diagnostics() const { return cycle_.output().diagnostics; }
 
  private:
+  DriverCycle run_cycle(double now_s);
+
   DriverOptions options_;
   RobotCycle cycle_;
   std::optional<GoalPose> goal_;
@@ -87,6 +116,13 @@ class DriverCore {
   PlayerLaserScan player_scan_;
   std::vector<std::optional<RobotState>> team_;
   ControlInput input_;
+  // Pacing: when the last cycle ran, and the stamp of the scan it used.
+  std::optional<double> last_cycle_s_;
+  std::optional<double> last_cycle_scan_stamp_s_;
+  // Sums and maxima since the last take_timing().
+  DriverTiming timing_;
+  double period_sum_s_ = 0.0, scan_age_sum_s_ = 0.0, compute_sum_s_ = 0.0;
+  std::size_t periods_ = 0, aged_scans_ = 0;
 };
 
 }  // namespace formation::driver
