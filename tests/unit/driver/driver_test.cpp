@@ -73,6 +73,7 @@ TEST(DriverOptions, OverridesConvertDegreesAndKeepMetres) {
                  {"goal_tol", {"0.4"}},
                  {"control_period", {"0.3"}},
                  {"stale_timeout", {"2"}},
+                 {"command_latency", {"0.25"}},
                  {"safe_behaviour", {"drop_links"}},
                  {"map", {"narrowing_corridor.yaml"}},
                  {"goal", {"25", "0", "90"}}}));
@@ -88,6 +89,7 @@ TEST(DriverOptions, OverridesConvertDegreesAndKeepMetres) {
   EXPECT_EQ(f.planner.goal_tolerance_m, 0.4);
   EXPECT_EQ(f.controller.control_period_s, 0.3);
   EXPECT_EQ(f.controller.inputs.teammate_timeout_s, 2.0);
+  EXPECT_EQ(f.robot.command_latency_s, 0.25);
   EXPECT_EQ(f.controller.inputs.stale_teammate_policy, StaleTeammatePolicy::kDropLinks);
   ASSERT_TRUE(options.leader_map);
   ASSERT_TRUE(options.initial_goal);

@@ -158,6 +158,10 @@ DriverOptions parse_driver_options(const CfgSource& cfg) {
     in.positive("stale_timeout", one[0]);
     f.controller.inputs.teammate_timeout_s = one[0];
   }
+  if (in.numbers("command_latency", &one)) {
+    in.non_negative("command_latency", one[0]);
+    f.robot.command_latency_s = one[0];
+  }
   if (in.numbers("scan_timeout", &one)) {
     in.positive("scan_timeout", one[0]);
     f.controller.inputs.scan_timeout_s = one[0];
