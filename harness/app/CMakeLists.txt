@@ -6,6 +6,6 @@ install(TARGETS formation-harness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/make-report ${PROJECT_SOURCE_DIR}/scripts/make-sweep-report
                  ${PROJECT_SOURCE_DIR}/scripts/make-suite-report
         DESTINATION ${CMAKE_INSTALL_DATADIR}/formation/scripts)
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/report/replay_data.py ${PROJECT_SOURCE_DIR}/scripts/report/replay.js
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/report/page.py ${PROJECT_SOURCE_DIR}/scripts/report/replay_data.py ${PROJECT_SOURCE_DIR}/scripts/report/replay.js
               ${PROJECT_SOURCE_DIR}/scripts/report/report.css
         DESTINATION ${CMAKE_INSTALL_DATADIR}/formation/scripts/report)

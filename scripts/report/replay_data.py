@@ -11,6 +11,8 @@ import json
 import math
 import os
 
+import page
+
 SAFE_STOP_NONE = "none"
 
 
@@ -29,21 +31,17 @@ def differences(flat_cm):
 
 
 def map_background(metrics):
-    """The world map as a PNG data URI with its placement, or None when the image is not found."""
-    m = metrics.get("map", {})
-    image = m.get("image")
-    if not image or not os.path.exists(image):
+    """The world map as a gray PNG (base64) with its placement, or None when the image is not found."""
+    placed = page.map_image(metrics)
+    if placed is None:
         return None
     import matplotlib.image as mpimg
-    picture = mpimg.imread(image)
-    buffer = io.BytesIO()
+    picture = placed["picture"]
     gray = picture if picture.ndim == 2 else picture[..., 0]
+    buffer = io.BytesIO()
     mpimg.imsave(buffer, gray, cmap="gray", vmin=0, vmax=255 if gray.max() > 1 else 1, format="png")
-    height, width = gray.shape[0], gray.shape[1]
-    r = m["resolution_m"]
-    x0, y0 = m["origin_m"]
     return {"png_base64": base64.b64encode(buffer.getvalue()).decode("ascii"),
-            "origin_m": [x0, y0], "size_m": [width * r, height * r]}
+            "origin_m": placed["origin_m"], "size_m": placed["size_m"]}
 
 
 def read_diagnostics(run_dir):

@@ -33,12 +33,8 @@ void append_quoted(std::string* out, const std::string& text) {
   out->push_back('"');
 }
 
-void append_vector(std::string* out, const char* key, const Eigen::Vector2d& v, const char* format) {
-  append(out, ",\"%s\":[", key);
-  append(out, format, v.x());
-  out->push_back(',');
-  append(out, format, v.y());
-  out->push_back(']');
+void append_vector(std::string* out, const char* key, const Eigen::Vector2d& v) {
+  append(out, ",\"%s\":[%.3f,%.3f]", key, v.x(), v.y());
 }
 
 void append_points(std::string* out, const std::vector<Eigen::Vector2d>& points) {
@@ -91,10 +87,10 @@ void append_cycle(std::string* out, const RobotCycleRecord& r, const std::vector
   append_quoted(out, names[r.robot]);
   append(out, ",\"safe_stop\":\"%s\",\"giving_way\":%d,\"stall_relief\":%d", formation::to_string(r.safe_stop),
          r.giving_way ? 1 : 0, r.stall_relief ? 1 : 0);
-  append_vector(out, "structure_world_N", r.structure_world_N, "%.3f");
-  append_vector(out, "environment_world_N", r.environment_world_N, "%.3f");
-  append_vector(out, "attraction_world_N", r.attraction_world_N, "%.3f");
-  append_vector(out, "total_world_N", r.total_world_N, "%.3f");
+  append_vector(out, "structure_world_N", r.structure_world_N);
+  append_vector(out, "environment_world_N", r.environment_world_N);
+  append_vector(out, "attraction_world_N", r.attraction_world_N);
+  append_vector(out, "total_world_N", r.total_world_N);
   // JSON has no infinity: an unbounded way or turn is null.
   const auto append_bound = [&](const char* key, double value) {
     if (std::isfinite(value)) {
