@@ -20,7 +20,8 @@ DStarLite::DStarLite(const RollingWindow& window, std::function<bool(const CellI
       blocked_(std::move(blocked)),
       g_(window.slot_count(), kInf),
       rhs_(window.slot_count(), kInf),
-      queued_key_(window.slot_count(), Key{kNotQueued, kNotQueued}) {}
+      queued_key_(window.slot_count(), Key{kNotQueued, kNotQueued}),
+      updated_in_batch_(window.slot_count(), 0) {}
 
 double DStarLite::to_metres(Cost cost) const {
   if (cost >= kInf) return std::numeric_limits<double>::infinity();
@@ -47,11 +48,25 @@ DStarLite::Key DStarLite::calculate_key(const CellIndex& c) const {
   return {add(add(m, heuristic(start_, c)), km_), m};
 }
 
-DStarLite::Cost DStarLite::edge_cost(const CellIndex& from, const CellIndex& to) const {
-  if (!window_.contains(to) || !window_.contains(from) || blocked_(to) || blocked_(from)) return kInf;
-  const int dx = to.x - from.x, dy = to.y - from.y;
+DStarLite::Neighbourhood DStarLite::neighbourhood(const CellIndex& centre) const {
+  Neighbourhood around;
+  for (int dy = -1, k = 0; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx, ++k) {
+      const CellIndex c{centre.x + dx, centre.y + dy};
+      around.inside[k] = window_.contains(c);
+      around.blocked[k] = around.inside[k] && blocked_(c);
+    }
+  }
+  return around;
+}
+
+DStarLite::Cost DStarLite::edge_cost(const Neighbourhood& around, int k) {
+  constexpr int kCentre = 4;
+  if (!around.inside[kCentre] || !around.inside[k] || around.blocked[kCentre] || around.blocked[k]) return kInf;
+  const int dx = k % 3 - 1, dy = k / 3 - 1;
   if (dx != 0 && dy != 0) {
-    if (blocked_({from.x + dx, from.y}) || blocked_({from.x, from.y + dy})) return kInf;
+    // No cutting the corner of a blocked cell: both side cells must be free.
+    if (around.blocked[kCentre + dx] || around.blocked[kCentre + 3 * dy]) return kInf;
     return kDiagonalCost;
   }
   return kSideCost;
@@ -81,13 +96,32 @@ void DStarLite::update_vertex(const CellIndex& c) {
   const std::size_t s = window_.slot(c);
   if (!goal_ || c != *goal_) {
     Cost best = kInf;
-    if (!blocked_(c)) {
-      for (const CellIndex& n : neighbours(c)) best = std::min(best, add(edge_cost(c, n), g_[window_.slot(n)]));
+    const Neighbourhood around = neighbourhood(c);
+    if (!around.blocked[4]) {
+      for (int k = 0; k < 9; ++k) {
+        if (k == 4 || !around.inside[k]) continue;
+        const CellIndex n{c.x + k % 3 - 1, c.y + k / 3 - 1};
+        best = std::min(best, add(edge_cost(around, k), g_[window_.slot(n)]));
+      }
     }
     rhs_[s] = best;
   }
   queued_key_[s] = Key{kNotQueued, kNotQueued};  // any queued entry is now outdated
   if (g_[s] != rhs_[s]) push(c);
+}
+
+void DStarLite::begin_batch() {
+  if (++batch_ == 0) {  // the counter wrapped: no slot may look updated in the new batch
+    std::fill(updated_in_batch_.begin(), updated_in_batch_.end(), 0);
+    batch_ = 1;
+  }
+}
+
+void DStarLite::update_vertex_once(const CellIndex& c) {
+  std::uint32_t& mark = updated_in_batch_[window_.slot(c)];
+  if (mark == batch_) return;
+  mark = batch_;
+  update_vertex(c);
 }
 
 void DStarLite::reset_slot(std::size_t slot) {
@@ -111,10 +145,11 @@ void DStarLite::set_goal(const CellIndex& goal) {
 
 void DStarLite::cells_changed(const std::vector<CellIndex>& cells) {
   if (!goal_) return;
+  begin_batch();
   for (const CellIndex& c : cells) {
     if (!window_.contains(c)) continue;
-    update_vertex(c);
-    for (const CellIndex& n : neighbours(c)) update_vertex(n);
+    update_vertex_once(c);
+    for (const CellIndex& n : neighbours(c)) update_vertex_once(n);
   }
 }
 
@@ -128,14 +163,14 @@ void DStarLite::window_moved(const std::vector<CellIndex>& entered) {
   }
   // The cells that entered are new vertices, and the cells along the window's edge lost
   // the neighbours that left: both get their lookahead recomputed.
-  cells_changed(entered);
+  cells_changed(entered);  // begins the batch the border joins
   const CellIndex min = window_.min_cell();
   const int n = window_.size();
   for (int k = 0; k < n; ++k) {
-    update_vertex({min.x + k, min.y});
-    update_vertex({min.x + k, min.y + n - 1});
-    update_vertex({min.x, min.y + k});
-    update_vertex({min.x + n - 1, min.y + k});
+    update_vertex_once({min.x + k, min.y});
+    update_vertex_once({min.x + k, min.y + n - 1});
+    update_vertex_once({min.x, min.y + k});
+    update_vertex_once({min.x + n - 1, min.y + k});
   }
 }
 
@@ -189,8 +224,11 @@ std::vector<Eigen::Vector2d> DStarLite::path() const {
   while (c != *goal_ && out.size() <= limit) {
     CellIndex best = c;
     Cost best_cost = kInf;
-    for (const CellIndex& n : neighbours(c)) {
-      const Cost cost = add(edge_cost(c, n), g_[window_.slot(n)]);
+    const Neighbourhood around = neighbourhood(c);
+    for (int k = 0; k < 9; ++k) {
+      if (k == 4 || !around.inside[k]) continue;
+      const CellIndex n{c.x + k % 3 - 1, c.y + k / 3 - 1};
+      const Cost cost = add(edge_cost(around, k), g_[window_.slot(n)]);
       if (cost < best_cost) {
         best_cost = cost;
         best = n;

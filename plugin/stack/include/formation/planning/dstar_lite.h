@@ -73,11 +73,25 @@ class DStarLite {
     bool operator>(const Entry& o) const { return o.key < key || (key == o.key && slot > o.slot); }
   };
 
+  /// A cell's 3 x 3 neighbourhood, index (dy + 1) * 3 + (dx + 1): which cells lie in the
+  /// window and which are blocked, read once, since the eight moves out of the centre
+  /// depend on these nine cells and no others.
+  struct Neighbourhood {
+    std::array<bool, 9> inside{};
+    std::array<bool, 9> blocked{};
+  };
+  Neighbourhood neighbourhood(const CellIndex& centre) const;
+  /// Cost of the move from the centre of `around` to its cell k (inside the window).
+  static Cost edge_cost(const Neighbourhood& around, int k);
+
   Cost heuristic(const CellIndex& a, const CellIndex& b) const;
   Key calculate_key(const CellIndex& c) const;
-  Cost edge_cost(const CellIndex& from, const CellIndex& to) const;
   double to_metres(Cost cost) const;
   void update_vertex(const CellIndex& c);
+  /// update_vertex once per cell of a batch of changes: between plans no g changes, so
+  /// each cell's rhs and key depend only on its neighbours' g, whatever the order.
+  void update_vertex_once(const CellIndex& c);
+  void begin_batch();
   void push(const CellIndex& c);
   void reset_slot(std::size_t slot);
   CellIndex world_cell_of_slot(std::size_t slot) const;
@@ -99,6 +113,8 @@ class DStarLite {
   std::vector<Cost> g_;
   std::vector<Cost> rhs_;
   std::vector<Key> queued_key_;  // key of the live queue entry; primary = -1 when none
+  std::vector<std::uint32_t> updated_in_batch_;  // the batch that last updated each slot
+  std::uint32_t batch_ = 0;
   std::vector<Entry> heap_;
 };
 
