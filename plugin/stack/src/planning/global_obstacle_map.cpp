@@ -84,7 +84,8 @@ void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_ro
     if (clear_until > 0.0) {
       traverse_cells(g.origin_world_m, g.resolution_m, ray.origin_world_m, ray.direction_world, clear_until,
                      [&](const CellIndex& c, double) {
-                       if (c != hit_cell) add_evidence(c, -1, flipped);
+                       // A cell with no evidence has none to lose: most cells a beam crosses.
+                       if (c != hit_cell && g.contains(c) && score_[g.linear(c)] != 0) add_evidence(c, -1, flipped);
                        return true;
                      });
     }

@@ -68,7 +68,8 @@ void LocalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_rob
       traverse_cells(Eigen::Vector2d::Zero(), window_.resolution_m(), ray.origin_world_m, ray.direction_world,
                      clear_until, [&](const CellIndex& c, double) {
                        if (!window_.contains(c)) return false;
-                       if (c != hit_cell) set_occupied(c, false, flipped);
+                       // Most cells a beam crosses are free already: test before the call.
+                       if (c != hit_cell && occupied_[window_.slot(c)] != 0) set_occupied(c, false, flipped);
                        return true;
                      });
     }
