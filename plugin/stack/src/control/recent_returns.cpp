@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "formation/common/angle.h"
+#include "formation/common/rigid_transform2.h"
 
 namespace formation {
 namespace {
@@ -18,10 +19,11 @@ constexpr double kCell_m = 0.02;
 constexpr double kMovingSpeed_mps = 0.02;
 
 // Whether a valid reading of `scan` lies along the bearing of `p_robot_m` (robot frame).
-bool covered_by(const LaserScan& scan, const Eigen::Vector2d& p_robot_m) {
+// T_robot_sensor is the scan's.
+bool covered_by(const LaserScan& scan, const RigidTransform2& T_robot_sensor, const Eigen::Vector2d& p_robot_m) {
   const double increment = scan.angle_increment_rad;
   if (!(std::abs(increment) > 0.0) || !std::isfinite(increment) || !std::isfinite(scan.start_angle_rad)) return false;
-  const Eigen::Vector2d p_sensor = scan.T_robot_sensor.inverse_transform_point(p_robot_m);
+  const Eigen::Vector2d p_sensor = T_robot_sensor.inverse_transform_point(p_robot_m);
   const double bearing = std::atan2(p_sensor.y(), p_sensor.x());
   const double beams = std::round(wrap_angle(bearing - scan.start_angle_rad) / increment);
   if (!(beams >= 0.0) || beams >= static_cast<double>(scan.ranges_m.size())) return false;
@@ -34,10 +36,11 @@ RecentReturns::RecentReturns(double memory_s, double radius_m) : memory_s_(memor
 
 void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_robot,
                                   std::vector<Eigen::Vector2d>* points_robot_m) const {
+  const RigidTransform2 memory_robot(T_memory_robot), robot_sensor(scan.T_robot_sensor);
   for (const Entry& entry : entries_) {
     if (clock_s_ - entry.clock_s > memory_s_) continue;
-    const Eigen::Vector2d p_robot = T_memory_robot.inverse_transform_point(entry.point_memory_m);
-    if (p_robot.norm() > radius_m_ || covered_by(scan, p_robot)) continue;
+    const Eigen::Vector2d p_robot = memory_robot.inverse_transform_point(entry.point_memory_m);
+    if (p_robot.norm() > radius_m_ || covered_by(scan, robot_sensor, p_robot)) continue;
     points_robot_m->push_back(p_robot);
   }
 }
@@ -61,8 +64,9 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
   if (!any_recorded_ || scan_stamp_s > last_stamp_s_) {
     any_recorded_ = true;
     last_stamp_s_ = scan_stamp_s;
+    const RigidTransform2 memory_robot(T_memory_robot);
     for (const Eigen::Vector2d& p_robot : returns_robot_m) {
-      const Eigen::Vector2d p_memory = T_memory_robot.transform_point(p_robot);
+      const Eigen::Vector2d p_memory = memory_robot.transform_point(p_robot);
       // Cells are indexed in 32 bits a side: 2 cm cells reach 40 000 km from the origin.
       const Eigen::Vector2d cell = (p_memory / kCell_m).array().floor();
       if (!(cell.cwiseAbs().maxCoeff() < 2e9)) continue;

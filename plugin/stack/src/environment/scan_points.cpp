@@ -2,11 +2,14 @@
 
 #include <cmath>
 
+#include "formation/common/rigid_transform2.h"
+
 namespace formation {
 
 void extract_scan_points(const LaserScan& scan, double security_distance_m, ScanPoints* out) {
   out->clear();
   const double security_distance_sq = security_distance_m * security_distance_m;
+  const RigidTransform2 T_robot_sensor(scan.T_robot_sensor);
   for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
     const double range_m = scan.ranges_m[k];
     if (scan.reading_kind(k) != ReadingKind::kReturn) {
@@ -15,7 +18,7 @@ void extract_scan_points(const LaserScan& scan, double security_distance_m, Scan
     }
     const double angle_rad = scan.beam_angle_rad(k);
     const Eigen::Vector2d p_sensor(range_m * std::cos(angle_rad), range_m * std::sin(angle_rad));
-    const Eigen::Vector2d p_robot = scan.T_robot_sensor.transform_point(p_sensor);
+    const Eigen::Vector2d p_robot = T_robot_sensor.transform_point(p_sensor);
     if (!p_robot.allFinite()) {  // a non-finite beam angle or sensor pose
       ++out->invalid_readings;
       continue;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "formation/common/laser_scan.h"
+#include "formation/common/rigid_transform2.h"
 #include "formation/control/control_input.h"
 #include "formation/control/free_arc.h"
 #include "formation/control/input_check.h"
@@ -95,7 +96,7 @@ class BrakingLimit {
  private:
   // A teammate's zone: a footprint at T_robot_zone (robot frame).
   struct TeammateZone {
-    Pose2 T_robot_zone;
+    RigidTransform2 T_robot_zone;
     Footprint footprint;
   };
   void gather(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
