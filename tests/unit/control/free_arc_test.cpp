@@ -2,8 +2,11 @@
 // rectangle driven along a circle.
 #include "formation/control/free_arc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -134,12 +137,16 @@ TEST(FreeArc, MatchesABruteForceSweepForPointsAllRoundTheRobot) {
         if (footprint.covers(p)) continue;
         const double full_m = first_contact_m(footprint, k, p), inner_m = first_contact_m(inner, k, p);
         const double free_m = free_arc_length_m({p}, k, footprint, horizon_m, kStep_m);
-        if (std::isinf(full_m)) EXPECT_TRUE(std::isinf(free_m)) << k << " " << x << " " << y;
+        if (std::isinf(full_m)) {
+          EXPECT_TRUE(std::isinf(free_m)) << k << " " << x << " " << y;
+        }
         if (std::isfinite(inner_m)) {
           EXPECT_LE(free_m, inner_m + 1e-9) << k << " " << x << " " << y;
           behind_reached += x <= 0.0;
         }
-        if (std::isfinite(free_m)) EXPECT_GT(free_m, full_m - kStep_m - fine_m) << k << " " << x << " " << y;
+        if (std::isfinite(free_m)) {
+          EXPECT_GT(free_m, full_m - kStep_m - fine_m) << k << " " << x << " " << y;
+        }
       }
     }
   }
@@ -149,6 +156,59 @@ TEST(FreeArc, MatchesABruteForceSweepForPointsAllRoundTheRobot) {
 TEST(FreeArc, APointUnderTheFootprintLeavesNoRoom) {
   const Footprint footprint{0.51, 0.50};
   EXPECT_EQ(free_arc_length_m({{0.2, 0.1}}, 0.8, footprint, kHorizon_m, kStep_m), 0.0);
+}
+
+// The answer by definition: every step of the arc tested in turn, each point from the
+// first step on. free_arc_length_m tests only the steps near each point; it must give the
+// same answer to the bit.
+double free_arc_length_every_step_m(const std::vector<Eigen::Vector2d>& points, double k, const Footprint& footprint,
+                                    double horizon_m, double step_m) {
+  const int steps = static_cast<int>(std::ceil(horizon_m / step_m));
+  double free_m = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : points) {
+    if (p.x() <= 0.0 && footprint.covers(p)) continue;
+    for (int i = 0; i <= steps; ++i) {
+      if ((i - 1) * step_m >= free_m) break;
+      const double s_m = std::min(horizon_m, i * step_m);
+      const double c = std::cos(k * s_m), sn = std::sin(k * s_m);
+      const Eigen::Vector2d d = p - Eigen::Vector2d(sn / k, (1.0 - c) / k);
+      if (footprint.covers({c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()})) {
+        free_m = i == 0 ? 0.0 : std::min(horizon_m, (i - 1) * step_m);
+        break;
+      }
+    }
+  }
+  return free_m;
+}
+
+TEST(FreeArc, TestingOnlyTheStepsNearEachPointGivesTheAnswerOfTestingEveryStep) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> coordinate_m(-2.5, 2.5), unit(0.0, 1.0);
+  int reached = 0, cases = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Footprint footprint{0.3 + 0.5 * unit(rng), 0.3 + 0.5 * unit(rng)};
+    // Curvatures from nearly straight to turning on the spot (radius 5 cm), both ways.
+    const double k = (unit(rng) < 0.5 ? -1.0 : 1.0) * std::exp(std::log(2e-3) + unit(rng) * std::log(20.0 / 2e-3));
+    const double horizon_m = trial % 3 == 0 ? 1.5 : 0.2 + 3.0 * unit(rng);
+    const double step_m = trial % 3 == 0 ? 0.02 : 0.005 + 0.05 * unit(rng);
+    std::vector<Eigen::Vector2d> points(1 + trial % 40);
+    for (Eigen::Vector2d& p : points) p = {coordinate_m(rng), coordinate_m(rng)};
+    if (std::abs(k) < 1e-3) continue;  // straight: the exact strip rule, not the steps
+    const double expected_m = free_arc_length_every_step_m(points, k, footprint, horizon_m, step_m);
+    const double free_m = free_arc_length_m(points, k, footprint, horizon_m, step_m);
+    ++cases;
+    reached += std::isfinite(expected_m) ? 1 : 0;
+    ASSERT_EQ(free_m, expected_m) << "trial " << trial << " k " << k;
+    // One point alone, too: a point is never skipped on the way to the first cover.
+    for (const Eigen::Vector2d& p : points) {
+      ASSERT_EQ(free_arc_length_m({p}, k, footprint, horizon_m, step_m),
+                free_arc_length_every_step_m({p}, k, footprint, horizon_m, step_m))
+          << "trial " << trial << " k " << k << " point " << p.transpose();
+    }
+  }
+  // Both kinds of answer were exercised.
+  EXPECT_GT(reached, cases / 4);
+  EXPECT_LT(reached, cases);
 }
 
 }  // namespace
