@@ -66,7 +66,7 @@ void BM_DStarReplanAfterScan(benchmark::State& state) {
   const harness::SegmentWorld world = corridor.world();
   harness::LaserSpec laser;
   LocalObstacleMap map(160, 0.05, 0.30);
-  DStarLite dstar(map.window(), [&map](const CellIndex& c) { return map.blocked(c); });
+  DStarLite dstar(map);
   std::vector<CellIndex> flipped, entered;
   const Pose2 a{{8.0, 0.0}, 0.2}, b{{8.05, 0.01}, 0.21};
   map.move_to(map.window().min_cell_centred_on(a.translation_m), &flipped, &entered);

@@ -62,7 +62,7 @@ void expect_same_cost(double dstar, double reference, const std::string& where) 
 
 struct Fixture {
   LocalObstacleMap map{160, 0.05, 0.0};
-  DStarLite dstar{map.window(), [this](const CellIndex& c) { return map.blocked(c); }};
+  DStarLite dstar{map};
   std::vector<CellIndex> flipped, entered;
 };
 

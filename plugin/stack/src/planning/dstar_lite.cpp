@@ -15,13 +15,13 @@ DStarLite::Cost add(DStarLite::Cost a, DStarLite::Cost b) { return (a >= kInf ||
 
 }  // namespace
 
-DStarLite::DStarLite(const RollingWindow& window, std::function<bool(const CellIndex&)> blocked)
-    : window_(window),
-      blocked_(std::move(blocked)),
-      g_(window.slot_count(), kInf),
-      rhs_(window.slot_count(), kInf),
-      queued_key_(window.slot_count(), Key{kNotQueued, kNotQueued}),
-      updated_in_batch_(window.slot_count(), 0) {}
+DStarLite::DStarLite(const LocalObstacleMap& map)
+    : map_(map),
+      window_(map.window()),
+      g_(window_.slot_count(), kInf),
+      rhs_(window_.slot_count(), kInf),
+      queued_key_(window_.slot_count(), Key{kNotQueued, kNotQueued}),
+      updated_in_batch_(window_.slot_count(), 0) {}
 
 double DStarLite::to_metres(Cost cost) const {
   if (cost >= kInf) return std::numeric_limits<double>::infinity();
@@ -54,7 +54,7 @@ DStarLite::Neighbourhood DStarLite::neighbourhood(const CellIndex& centre) const
     for (int dx = -1; dx <= 1; ++dx, ++k) {
       const CellIndex c{centre.x + dx, centre.y + dy};
       around.inside[k] = window_.contains(c);
-      around.blocked[k] = around.inside[k] && blocked_(c);
+      around.blocked[k] = around.inside[k] && map_.blocked(c);
     }
   }
   return around;

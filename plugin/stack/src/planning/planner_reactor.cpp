@@ -15,7 +15,7 @@ PlannerReactor::PlannerReactor(const OccupancyGrid& prior_map, const PlannerReac
                   options.global_map_range_m),
       estar_(prior_map.geometry(), options.estar),
       local_map_(options.local_window_cells, options.local_resolution_m, options.local_inflation_radius_m),
-      dstar_(local_map_.window(), [this](const CellIndex& c) { return local_map_.blocked(c); }),
+      dstar_(local_map_),
       nd_(options.nd) {
   for (const CellIndex& c : global_map_.blocked_cells()) estar_.set_blocked(c, true);
 }

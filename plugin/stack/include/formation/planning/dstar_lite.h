@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <optional>
 #include <set>
@@ -10,11 +9,13 @@
 
 #include <Eigen/Core>
 
+#include "formation/planning/local_obstacle_map.h"
 #include "formation/planning/rolling_window.h"
 
 namespace formation {
 
-/// D* Lite (Koenig and Likhachev, 2002) on an 8-connected grid inside a rolling window.
+/// D* Lite (Koenig and Likhachev, 2002) on the 8-connected grid of a local obstacle map,
+/// inside its rolling window.
 ///
 /// Costs: a move to a side neighbour costs one cell size, to a diagonal one 1.4142 cell
 /// sizes [m]; a move into a blocked cell or out of the window is impossible, and a diagonal
@@ -27,8 +28,9 @@ namespace formation {
 /// impassable and cells that enter it become passable, both as ordinary cell changes.
 class DStarLite {
  public:
-  /// `blocked(world_cell)` tells whether a cell inside the window is blocked.
-  DStarLite(const RollingWindow& window, std::function<bool(const CellIndex&)> blocked);
+  /// Plans over `map` (its blocked cells and its window), which must outlive the planner.
+  /// The map is read directly, not through a callback: a vertex update reads nine cells.
+  explicit DStarLite(const LocalObstacleMap& map);
 
   /// Restarts the search towards `goal` (a world cell inside the window).
   void set_goal(const CellIndex& goal);
@@ -104,8 +106,8 @@ class DStarLite {
   };
   Neighbours neighbours(const CellIndex& c) const;
 
+  const LocalObstacleMap& map_;
   const RollingWindow& window_;
-  std::function<bool(const CellIndex&)> blocked_;
   std::optional<CellIndex> goal_;
   std::optional<CellIndex> last_start_;
   CellIndex start_;
