@@ -1,5 +1,6 @@
 // Times one follower control cycle of the formation stack and each of its stages, on a
-// 181-beam SICK LMS200 scan of a 2 m corridor with a doorway, with two teammates.
+// 181-beam SICK LMS200 scan of a 2 m corridor with a doorway, with two teammates, and the
+// whole cycle in the narrow passage's funnel, its walls on every side.
 // Each benchmark repeats and reports its median; run build/bin/control_cycle_benchmark.
 #include <benchmark/benchmark.h>
 
@@ -9,8 +10,11 @@
 #include "formation/environment/outlier_filter.h"
 #include "formation/environment/scan_points.h"
 #include "formation/environment/split_and_merge.h"
+#include "formation/maps/load_map.h"
 #include "formation/motion/motion_generator.h"
+#include "harness/sim/grid_world.h"
 #include "harness/sim/segment_world.h"
+#include "harness/sim/simulated_laser.h"
 
 namespace formation {
 namespace {
@@ -110,6 +114,58 @@ void BM_FollowerControlCycleWithRememberedWalls(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
 }
 
+// The left follower of the triangle in the narrow passage's upper funnel
+// (maps/narrow_passage), where the 4 m corridor narrows at 45 degrees into the 1.0 m zone:
+// the funnel's wall ahead and to its left, the leader inside the zone, the other follower
+// beside it at the lower funnel. It came in along the funnel over the last 4 s, a scan every
+// 0.3 s (the experiment's cycle), so its memory holds the walls it passed. The scans are the
+// harness's simulated laser on the map's own grid, with the teammates' bodies in view.
+void BM_FollowerControlCycleInFunnel(benchmark::State& state) {
+  const Scene& s = scene();
+  const harness::GridWorld world(
+      load_map_server_yaml(std::string(FORMATION_SOURCE_DIR) + "/maps/narrow_passage/narrow_passage.yaml"));
+  harness::SimulatedLaser laser(harness::LaserModel{}, std::mt19937_64(7));
+  const Footprint& footprint = s.config.robot.footprint;
+  const Pose2 T_world_leader{{8.6, 0.0}, 0.0}, T_world_right{{7.0, -0.8}, 0.25};
+  FormationController controller(s.config, 1);
+  ControlInput input;
+  input.team.assign(3, RobotState{});
+  ControlOutput out;
+  LaserScan scan;
+  double now = 100.0;
+  for (int k = 0; k <= 13; ++k, now += 0.3) {
+    // From (5.4, 1.0) to (7.0, 0.6), turning 0.3 rad right: at the end the funnel's wall
+    // (y = 8.5 m - x) is 0.3 m off its front left corner.
+    const double f = k / 13.0;
+    const Pose2 T_world_robot{{5.4 + 1.6 * f, 1.0 - 0.4 * f}, -0.3 * f};
+    const std::vector<Pose2> poses{T_world_leader, T_world_robot, T_world_right};
+    std::vector<harness::OrientedBox> bodies;
+    for (std::size_t r = 0; r < poses.size(); ++r) {
+      input.team[r]->T_world_robot = poses[r];
+      input.team[r]->linear_velocity_mps = 0.1;
+      input.team[r]->stamp_s = now;
+      bodies.push_back(harness::place(footprint, poses[r]));
+    }
+    input.own = *input.team[1];
+    scan = laser.scan(T_world_robot, now, world, bodies, 1, {}, 0.0);
+    input.scan = &scan;
+    input.now_s = now;
+    controller.step(input, &out);
+  }
+  for (auto _ : state) {
+    input.now_s = now;
+    controller.step(input, &out);
+    benchmark::DoNotOptimize(out.command);
+    now += 1e-6;
+  }
+  state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
+  state.counters["remembered"] = static_cast<double>(out.diagnostics.remembered_returns);
+  state.counters["segments"] = static_cast<double>(out.diagnostics.scan.segments_robot.size());
+  // The scene is one the governor works in, not a stop: the free way ahead [m].
+  state.counters["safe_stop"] = out.diagnostics.safe_stop == SafeStopReason::kNone ? 0.0 : 1.0;
+  state.counters["free_ahead_m"] = out.diagnostics.free_distance_ahead_m;
+}
+
 void BM_ScanPoints(benchmark::State& state) {
   const Scene& s = scene();
   ScanPoints points;
@@ -183,6 +239,10 @@ constexpr int kRepetitions = 15;
 
 BENCHMARK(BM_FollowerControlCycle)->Repetitions(kRepetitions)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FollowerControlCycleWithRememberedWalls)
+    ->Repetitions(kRepetitions)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FollowerControlCycleInFunnel)
     ->Repetitions(kRepetitions)
     ->ReportAggregatesOnly(true)
     ->Unit(benchmark::kMicrosecond);
