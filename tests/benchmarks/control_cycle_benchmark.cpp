@@ -62,6 +62,18 @@ const Scene& scene() {
   return s;
 }
 
+// Times the controller's cycle on `input` from `now_s` on: the clock creeps forward so the
+// data stays fresh (dt is clamped, the work is the same).
+void time_cycles(benchmark::State& state, double now_s, FormationController* controller, ControlInput* input,
+                 ControlOutput* out) {
+  for (auto _ : state) {
+    input->now_s = now_s;
+    controller->step(*input, out);
+    benchmark::DoNotOptimize(out->command);
+    now_s += 1e-6;
+  }
+}
+
 void BM_FollowerControlCycle(benchmark::State& state) {
   const Scene& s = scene();
   FormationController controller(s.config, 1);
@@ -71,12 +83,7 @@ void BM_FollowerControlCycle(benchmark::State& state) {
   input.scan = &s.scan;
   ControlOutput out;
   double now = 100.0;
-  for (auto _ : state) {
-    input.now_s = now;
-    controller.step(input, &out);
-    benchmark::DoNotOptimize(out.command);
-    now += 1e-6;  // stays fresh; dt is clamped, the work is the same
-  }
+  time_cycles(state, now, &controller, &input, &out);
   state.counters["segments"] = static_cast<double>(out.diagnostics.scan.segments_robot.size());
   state.counters["influential"] = static_cast<double>(out.diagnostics.environment.influential.size());
   state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
@@ -105,12 +112,7 @@ void BM_FollowerControlCycleWithRememberedWalls(benchmark::State& state) {
     input.now_s = now;
     controller.step(input, &out);
   }
-  for (auto _ : state) {
-    input.now_s = now;
-    controller.step(input, &out);
-    benchmark::DoNotOptimize(out.command);
-    now += 1e-6;
-  }
+  time_cycles(state, now, &controller, &input, &out);
   state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
 }
 
@@ -152,12 +154,7 @@ void BM_FollowerControlCycleInFunnel(benchmark::State& state) {
     input.now_s = now;
     controller.step(input, &out);
   }
-  for (auto _ : state) {
-    input.now_s = now;
-    controller.step(input, &out);
-    benchmark::DoNotOptimize(out.command);
-    now += 1e-6;
-  }
+  time_cycles(state, now, &controller, &input, &out);
   state.counters["points"] = static_cast<double>(out.diagnostics.scan.kept.points_robot_m.size());
   state.counters["remembered"] = static_cast<double>(out.diagnostics.remembered_returns);
   state.counters["segments"] = static_cast<double>(out.diagnostics.scan.segments_robot.size());
