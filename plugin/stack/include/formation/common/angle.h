@@ -6,6 +6,8 @@ namespace formation {
 
 /// Wraps an angle [rad] into (-pi, pi].
 inline double wrap_angle(double angle_rad) {
+  // Inside (-pi, pi) the remainder is the angle itself, exactly: skip its cost.
+  if (angle_rad > -M_PI && angle_rad < M_PI) return angle_rad;
   double wrapped = std::remainder(angle_rad, 2.0 * M_PI);  // in [-pi, pi]
   if (wrapped <= -M_PI) wrapped += 2.0 * M_PI;
   return wrapped;
