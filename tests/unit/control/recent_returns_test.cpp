@@ -58,6 +58,28 @@ TEST(RecentReturns, AReturnInTheCurrentViewIsLeftToTheScanUnlessItsBeamIsInvalid
   EXPECT_EQ(unseen(memory, scan, T_world_robot).size(), 1u);
 }
 
+// A 270-degree laser (a Hokuyo's) sees beside and a little behind the sensor: a return there
+// is the scan's, not the memory's, on either side and whichever way the beams run.
+TEST(RecentReturns, AWideLaserCoversReturnsMoreThanHalfATurnPastItsFirstBeam) {
+  for (const double direction : {1.0, -1.0}) {
+    LaserScan scan = forward_scan(0.5);
+    scan.ranges_m.assign(1081, 8.0);  // 0.25-degree beams over 270 degrees
+    scan.angle_increment_rad = direction * M_PI / 720.0;
+    scan.start_angle_rad = -direction * 0.75 * M_PI;
+    for (const double bearing_rad : {-2.0, 2.0, 0.0}) {  // 115 degrees off the axis either side, and ahead
+      RecentReturns memory(3.0, 1.5);
+      const Pose2 T_world_robot{{0.0, 0.0}, 0.0};
+      const Eigen::Vector2d p_robot = scan.T_robot_sensor.transform_point({std::cos(bearing_rad), std::sin(bearing_rad)});
+      memory.record({p_robot}, T_world_robot, 0.0, 0.0);
+      EXPECT_TRUE(unseen(memory, scan, T_world_robot).empty()) << "bearing " << bearing_rad << " direction " << direction;
+    }
+    // Behind the sensor, outside the 270 degrees, the memory still holds it.
+    RecentReturns memory(3.0, 1.5);
+    memory.record({scan.T_robot_sensor.transform_point({-1.0, 0.0})}, Pose2{}, 0.0, 0.0);
+    EXPECT_EQ(unseen(memory, scan, Pose2{}).size(), 1u) << "direction " << direction;
+  }
+}
+
 TEST(RecentReturns, ForgetsWhatIsOlderThanItsMemoryOrFartherThanItsRadius) {
   RecentReturns memory(3.0, 1.5);
   const Pose2 T_world_robot{{0.0, 0.0}, M_PI};  // facing away: every remembered return is unseen

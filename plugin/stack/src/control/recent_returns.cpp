@@ -25,7 +25,12 @@ bool covered_by(const LaserScan& scan, const RigidTransform2& T_robot_sensor, co
   if (!(std::abs(increment) > 0.0) || !std::isfinite(increment) || !std::isfinite(scan.start_angle_rad)) return false;
   const Eigen::Vector2d p_sensor = T_robot_sensor.inverse_transform_point(p_robot_m);
   const double bearing = std::atan2(p_sensor.y(), p_sensor.x());
-  const double beams = std::round(wrap_angle(bearing - scan.start_angle_rad) / increment);
+  const double offset_rad = wrap_angle(bearing - scan.start_angle_rad);
+  double beams = std::round(offset_rad / increment);
+  // A scan whose first and last beams are more than half a turn apart (a 270-degree
+  // laser) sees bearings more than pi past its first beam, which the wrap put before it.
+  const double span_rad = std::abs(increment) * (static_cast<double>(scan.ranges_m.size()) - 1.0);
+  if (beams < 0.0 && span_rad > M_PI) beams = std::round((offset_rad + std::copysign(2.0 * M_PI, increment)) / increment);
   if (!(beams >= 0.0) || beams >= static_cast<double>(scan.ranges_m.size())) return false;
   return scan.reading_kind(static_cast<std::size_t>(beams)) != ReadingKind::kInvalid;
 }
