@@ -160,7 +160,11 @@ DriverCycle DriverCore::run_cycle(double now_s) {
   // Odometry that has gone quiet is not used: the memory falls back to the world frame
   // (and forgets, since its frame changed).
   input.T_odom_robot.reset();
-  if (T_odom_robot_ && now_s - odometry_stamp_s_ <= timeouts.teammate_timeout_s) input.T_odom_robot = T_odom_robot_;
+  input.odometry_stamp_s.reset();
+  if (T_odom_robot_ && now_s - odometry_stamp_s_ <= timeouts.teammate_timeout_s) {
+    input.T_odom_robot = T_odom_robot_;
+    input.odometry_stamp_s = odometry_stamp_s_;
+  }
   input.scan = scan_ ? &*scan_ : nullptr;
   input.team = team_;
   const ControlOutput& output = cycle_.step(&input);

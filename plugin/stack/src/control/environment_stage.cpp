@@ -5,8 +5,9 @@ namespace formation {
 EnvironmentStage::EnvironmentStage(const ScanPipelineOptions& scan, const EnvironmentForceOptions& environment)
     : pipeline_(scan), options_(environment) {}
 
-const LaserScan& EnvironmentStage::perceive(const LaserScan& scan, const Pose2& T_memory_robot, ProcessedScan* out) {
-  const LaserScan& placed = held_scan_.place(scan, T_memory_robot);
+const LaserScan& EnvironmentStage::perceive(const LaserScan& scan, const MemoryFrame::Update& frame,
+                                            ProcessedScan* out) {
+  const LaserScan& placed = held_scan_.place(scan, frame.T_memory_robot, frame.stamp_s);
   pipeline_.process(placed, out);
   return placed;
 }

@@ -74,7 +74,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     total_world_N += input.attraction.force_world_N;
   } else {
     frame = update_memory_frame(input);
-    scan = &environment_.perceive(*input.scan, frame.T_memory_robot, &diag.scan);
+    scan = &environment_.perceive(*input.scan, frame, &diag.scan);
     governor_.assess(input, inputs_, frame, &diag);
     std::optional<LeaderView> leader_view;
     if (inputs_.leader_fresh()) {
@@ -94,7 +94,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   // The leader's scan went to its planner; the governor needs its points as well.
   if (is_leader() && governor_.braking_limit_on() && input.scan != nullptr) {
     frame = update_memory_frame(input);
-    scan = &environment_.perceive(*input.scan, frame.T_memory_robot, &diag.scan);
+    scan = &environment_.perceive(*input.scan, frame, &diag.scan);
   }
   const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, &diag);
   if (const std::optional<double> back_off_mps = governor_.back_off_speed_mps(input, frame, scan != nullptr, &diag)) {

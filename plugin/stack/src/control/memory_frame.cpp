@@ -20,6 +20,7 @@ MemoryFrame::Update MemoryFrame::update(const ControlInput& input, const MotionL
   const Source source = has_odometry ? Source::kOdometry : Source::kWorld;
   Update result;
   result.T_memory_robot = has_odometry ? *input.T_odom_robot : input.own.T_world_robot;
+  result.stamp_s = has_odometry ? input.odometry_stamp_s.value_or(input.now_s) : input.own.stamp_s;
   result.odometry = has_odometry;
   result.forget = source != source_;
   if (!result.forget) {

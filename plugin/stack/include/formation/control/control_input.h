@@ -23,6 +23,9 @@ struct ControlInput {
   /// frame (MemoryFrame), so that the localisation's noise does not move the walls it
   /// remembers from one cycle to the next; otherwise in the world frame of `own`.
   std::optional<Pose2> T_odom_robot;
+  /// When T_odom_robot was measured, on the clock of the scans' stamps [s]; nullopt: at
+  /// now_s. A scan older than the pose it is used with is placed at the pose of its stamp.
+  std::optional<double> odometry_stamp_s;
   /// The robot's newest laser scan, or null when none has arrived yet.
   const LaserScan* scan = nullptr;
   /// team[k]: the last state received from robot k (its own stamp says how old it is), or

@@ -5,6 +5,7 @@
 #include "formation/common/laser_scan.h"
 #include "formation/common/pose2.h"
 #include "formation/control/held_scan.h"
+#include "formation/control/memory_frame.h"
 #include "formation/environment/environment_force.h"
 #include "formation/environment/scan_pipeline.h"
 
@@ -15,15 +16,15 @@ namespace formation {
 /// segments whose influence zone holds the robot (eq. 7-9). Options: ScanPipelineOptions
 /// (YAML `scan`) and EnvironmentForceOptions (`environment`).
 ///
-/// A scan given again (one lost in between) is placed where its returns are now
-/// (HeldScan), from the robot's pose in the memory's frame (MemoryFrame).
+/// A scan given again (one lost in between) or late is placed where its returns are now
+/// (HeldScan), from the robot's stamped pose in the memory's frame (MemoryFrame).
 class EnvironmentStage {
  public:
   EnvironmentStage(const ScanPipelineOptions& scan, const EnvironmentForceOptions& environment);
 
-  /// Processes `scan`, the robot at T_memory_robot (m, rad) in the memory's frame, into
-  /// `out`; returns the scan as placed, valid until the next call.
-  const LaserScan& perceive(const LaserScan& scan, const Pose2& T_memory_robot, ProcessedScan* out);
+  /// Processes `scan`, the robot at frame.T_memory_robot (m, rad) in the memory's frame
+  /// at frame.stamp_s, into `out`; returns the scan as placed, valid until the next call.
+  const LaserScan& perceive(const LaserScan& scan, const MemoryFrame::Update& frame, ProcessedScan* out);
   /// The memory's frame changed or jumped: a held scan is placed afresh.
   void forget() { held_scan_.forget(); }
 

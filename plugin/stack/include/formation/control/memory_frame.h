@@ -19,6 +19,7 @@ class MemoryFrame {
  public:
   struct Update {
     Pose2 T_memory_robot;    ///< the robot's pose in the memory's frame now (m, rad)
+    double stamp_s = 0.0;    ///< when that pose was measured (the scans' clock) [s]
     bool forget = false;     ///< the frame changed or jumped: forget what it holds
     bool odometry = false;   ///< the frame is the odometry's
   };
