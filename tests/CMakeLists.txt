@@ -33,6 +33,7 @@ if(FORMATION_BUILD_TESTS)
   formation_test(maps_test unit/maps/load_map_test.cpp)
   target_link_libraries(maps_test PRIVATE PkgConfig::STB)  # writes test images
   formation_test(control_test
+    unit/control/command_hold_test.cpp
     unit/control/formation_controller_test.cpp
     unit/control/free_arc_test.cpp
     unit/control/held_scan_test.cpp

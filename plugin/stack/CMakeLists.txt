@@ -6,6 +6,7 @@ add_library(formation_stack SHARED
   src/control/control_diagnostics.cpp
   src/control/environment_stage.cpp
   src/control/formation_controller.cpp
+  src/control/command_hold.cpp
   src/control/free_arc.cpp
   src/control/give_way.cpp
   src/control/held_scan.cpp

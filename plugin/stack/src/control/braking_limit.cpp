@@ -64,14 +64,11 @@ double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<dou
   return free_m;
 }
 
-BrakingLimit::BrakingLimit(const BrakingLimitOptions& options, const RobotModel& robot, double control_period_s)
-    : options_(options),
-      robot_(robot),
-      control_period_s_(control_period_s),
-      recent_returns_(options.return_memory_s, kHorizon_m) {}
+BrakingLimit::BrakingLimit(const BrakingLimitOptions& options, const RobotModel& robot)
+    : options_(options), robot_(robot), recent_returns_(options.return_memory_s, kHorizon_m) {}
 
 void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
-                          const MemoryFrame::Update& frame, ControlDiagnostics* diag) {
+                          const MemoryFrame::Update& frame, double hold_s, ControlDiagnostics* diag) {
   const Pose2& T_world_robot = input.own.T_world_robot;
   const Footprint& footprint = robot_.footprint;
   const double a = robot_.limits.max_linear_accel_mps2;
@@ -84,7 +81,7 @@ void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, c
     if (!inputs.fresh(k)) continue;
     const RobotState& mate = *input.team[k];
     const double speed_mps = mate.linear_velocity_mps;
-    const double travel_m = speed_mps * (std::max(0.0, input.now_s - mate.stamp_s) + control_period_s_ + robot_.command_latency_s) +
+    const double travel_m = speed_mps * (std::max(0.0, input.now_s - mate.stamp_s) + hold_s + robot_.command_latency_s) +
                             speed_mps * std::abs(speed_mps) / (2.0 * a);
     const double widening_m =
         std::max(options_.stop_margin_m,
@@ -116,8 +113,8 @@ void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, c
 
 SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
                               const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s,
-                              ControlDiagnostics* diag) {
-  gather(input, inputs, placed_scan, frame, diag);
+                              double hold_s, ControlDiagnostics* diag) {
+  gather(input, inputs, placed_scan, frame, hold_s, diag);
   const MotionLimits& limits = robot_.limits;
   const Footprint& footprint = robot_.footprint;
   const std::vector<Eigen::Vector2d>& points = obstacles_.points_robot_m;
@@ -131,12 +128,12 @@ SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& input
   const double beyond_corners_m = diag->stall_relief ? kReliefTurnBeyondCorners_m : 0.0;
   diag->free_turn_left_rad = free_turn_angle_rad(points, 1.0, footprint, kTurnHorizon_rad, kTurnStep_rad, beyond_corners_m);
   diag->free_turn_right_rad = free_turn_angle_rad(points, -1.0, footprint, kTurnHorizon_rad, kTurnStep_rad, beyond_corners_m);
-  // A command acts one period, after its latency, behind the actuators' lag.
-  const double turn_on_s = control_period_s_ + robot_.command_latency_s + robot_.actuator_time_constant_s;
+  // A command acts for its hold, after its latency, behind the actuators' lag.
+  const double turn_on_s = hold_s + robot_.command_latency_s + robot_.actuator_time_constant_s;
   caps.max_left_radps = stopping_speed(std::max(0.0, diag->free_turn_left_rad - kTurnMargin_rad), alpha, turn_on_s);
   caps.max_right_radps = stopping_speed(std::max(0.0, diag->free_turn_right_rad - kTurnMargin_rad), alpha, turn_on_s);
   const auto speed_within = [&](double free_m) {
-    return stopping_speed(std::max(0.0, free_m - options_.stop_margin_m), a, control_period_s_ + robot_.command_latency_s);
+    return stopping_speed(std::max(0.0, free_m - options_.stop_margin_m), a, hold_s + robot_.command_latency_s);
   };
   const auto free_along = [&](double curvature_per_m) {
     return free_arc_length_m(points, curvature_per_m, footprint, kHorizon_m, kArcStep_m);

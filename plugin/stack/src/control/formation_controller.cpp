@@ -28,12 +28,13 @@ FormationController::FormationController(const ControlCycleConfig& config, Robot
       inputs_(config.formation, self, config.controller.inputs),
       structure_(config.formation, config.gains, self),
       environment_(config.scan, config.environment),
-      governor_(config.controller.governor, config.formation, config.shape_offsets_leader_m, self, config.robot,
-                config.controller.control_period_s),
-      motion_(config.robot.dynamics, generator_limits(config)) {}
+      governor_(config.controller.governor, config.formation, config.shape_offsets_leader_m, self, config.robot),
+      motion_(config.robot.dynamics, generator_limits(config)),
+      command_hold_(config.controller.control_period_s) {}
 
 double FormationController::advance_clock(double now_s) {
   double dt_s = last_cycle_s_ ? now_s - *last_cycle_s_ : control_period_s_;
+  if (last_cycle_s_) command_hold_.record_interval(dt_s);
   if (!(dt_s > 0.0)) dt_s = control_period_s_;
   dt_s = std::min(dt_s, 3.0 * control_period_s_);
   last_cycle_s_ = now_s;
@@ -96,8 +97,10 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
     frame = update_memory_frame(input);
     scan = &environment_.perceive(*input.scan, frame, &diag.scan);
   }
-  const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, &diag);
-  if (const std::optional<double> back_off_mps = governor_.back_off_speed_mps(input, frame, scan != nullptr, &diag)) {
+  const double hold_s = command_hold_.hold_s();
+  const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, hold_s, &diag);
+  if (const std::optional<double> back_off_mps =
+          governor_.back_off_speed_mps(input, frame, scan != nullptr, hold_s, &diag)) {
     diag.motion = motion_.back_up(*back_off_mps, diag.dt_s);
   } else {
     diag.motion = motion_.advance(diag.total_robot_N, diag.dt_s, caps);

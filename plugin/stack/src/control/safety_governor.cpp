@@ -17,11 +17,10 @@ constexpr double kTrackSpacing_rad = 2.0 * M_PI / 180.0;
 
 SafetyGovernor::SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec,
                                const std::vector<Eigen::Vector2d>& shape_offsets_leader_m, RobotIndex self,
-                               const RobotModel& robot, double control_period_s)
+                               const RobotModel& robot)
     : options_(options),
       robot_(robot),
-      control_period_s_(control_period_s),
-      braking_limit_(options.braking_limit, robot, control_period_s),
+      braking_limit_(options.braking_limit, robot),
       give_way_(options.give_way, spec, shape_offsets_leader_m, self, robot.footprint),
       stall_relief_(options.stall_relief),
       own_track_(kTrackCapacity, kTrackSpacing_m, kTrackSpacing_rad) {}
@@ -45,17 +44,17 @@ void SafetyGovernor::assess(const ControlInput& input, const InputCheck& inputs,
 
 SpeedCaps SafetyGovernor::limit(const ControlInput& input, const InputCheck& inputs, const LaserScan* placed_scan,
                                 const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s,
-                                ControlDiagnostics* diag) {
+                                double hold_s, ControlDiagnostics* diag) {
   SpeedCaps caps;
   if (braking_limit_on() && placed_scan != nullptr) {
-    caps = braking_limit_.limit(input, inputs, *placed_scan, frame, motion, dt_s, diag);
+    caps = braking_limit_.limit(input, inputs, *placed_scan, frame, motion, dt_s, hold_s, diag);
   }
   if (giving_way_) caps.max_forward_mps = std::min(caps.max_forward_mps, options_.give_way.speed_mps);
   return caps;
 }
 
 std::optional<double> SafetyGovernor::back_off_speed_mps(const ControlInput& input, const MemoryFrame::Update& frame,
-                                                         bool has_scan, ControlDiagnostics* diag) {
+                                                         bool has_scan, double hold_s, ControlDiagnostics* diag) {
   if (stall_ != StallResponse::kBackOff) return std::nullopt;
   // Straight back over the own track, as far as it and what the braking limit knows of
   // behind (remembered returns, teammates' zones) allow, stop margin off. A robot that
@@ -72,7 +71,7 @@ std::optional<double> SafetyGovernor::back_off_speed_mps(const ControlInput& inp
     diag->stall_back_off = true;
     diag->back_off_room_m = room_m;
     return std::min({options_.stall_relief.back_off_speed_mps, max_reverse_mps,
-                     stopping_speed(room_m, robot_.limits.max_linear_accel_mps2, control_period_s_)});
+                     stopping_speed(room_m, robot_.limits.max_linear_accel_mps2, hold_s)});
   }
   stall_relief_.stop_back_off(input.now_s, input.own.T_world_robot.translation_m);
   return std::nullopt;

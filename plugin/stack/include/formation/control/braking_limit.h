@@ -55,8 +55,8 @@ double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<dou
 /// the scan's view (RecentReturns, in the memory's frame), and each fresh teammate's zone
 /// from the radio: its footprint widened by the stop margin (or by k sigma of the two
 /// estimates' error) and stretched along its heading over the way it goes before it can
-/// have stopped (on at its reported speed for the report's age and a control period, then
-/// braking). A forward laser does not see a teammate beside the robot.
+/// have stopped (on at its reported speed for the report's age and this robot's command
+/// hold, then braking). A forward laser does not see a teammate beside the robot.
 ///
 /// The forward speed v stops before the nearest of those points its footprint would reach,
 /// less the stop margin: v T + v^2 / (2a) = room, over straight ahead, the arc the robot
@@ -73,15 +73,15 @@ class BrakingLimit {
   static constexpr double kHorizon_m = 1.5;
   static constexpr double kArcStep_m = 0.02;
 
-  BrakingLimit(const BrakingLimitOptions& options, const RobotModel& robot, double control_period_s);
+  BrakingLimit(const BrakingLimitOptions& options, const RobotModel& robot);
 
   /// The caps on this cycle's command. `placed_scan` is the scan as EnvironmentStage placed
   /// it, diag->scan its processing, `frame` the robot's pose in the memory's frame; the
-  /// command is diag->total_robot_N through `motion` over `dt_s` [s]. Remembers this
-  /// scan's returns off the teammates' zones, and writes the free distances and turns
-  /// into `diag`.
+  /// command is diag->total_robot_N through `motion` over `dt_s` [s], and may stay on for
+  /// `hold_s` [s] (CommandHold) after its latency. Remembers this scan's returns off the
+  /// teammates' zones, and writes the free distances and turns into `diag`.
   SpeedCaps limit(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
-                  const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s,
+                  const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s, double hold_s,
                   ControlDiagnostics* diag);
 
   /// How far the robot can drive straight back, up to `reach_m`, before it comes within
@@ -100,11 +100,10 @@ class BrakingLimit {
     Footprint footprint;
   };
   void gather(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
-              const MemoryFrame::Update& frame, ControlDiagnostics* diag);
+              const MemoryFrame::Update& frame, double hold_s, ControlDiagnostics* diag);
 
   BrakingLimitOptions options_;
   RobotModel robot_;
-  double control_period_s_;
   RecentReturns recent_returns_;
   ScanPoints obstacles_;                                 // this cycle's points, storage reused
   std::vector<TeammateZone> teammate_zones_;             // this cycle's, storage reused

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "formation/control/command_hold.h"
 #include "formation/control/control_cycle_config.h"
 #include "formation/control/control_input.h"
 #include "formation/control/environment_stage.h"
@@ -38,7 +39,8 @@ class FormationController {
 
  private:
   // The period this cycle integrates over [s]: the time since the last cycle, a nominal
-  // period for the first, a repeated or backwards stamp, and at most three periods.
+  // period for the first, a repeated or backwards stamp, and at most three periods. The
+  // interval itself goes to the command hold.
   double advance_clock(double now_s);
   // The robot's pose in the memory's frame this cycle; on a change or jump of the frame,
   // every stage forgets what it remembers in it.
@@ -57,6 +59,7 @@ class FormationController {
   MemoryFrame memory_frame_;
   SafetyGovernor governor_;
   MotionGenerator motion_;
+  CommandHold command_hold_;
   std::optional<double> last_cycle_s_;
 };
 

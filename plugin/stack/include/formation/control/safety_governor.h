@@ -28,8 +28,7 @@ struct SafetyGovernorOptions {
 class SafetyGovernor {
  public:
   SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec,
-                 const std::vector<Eigen::Vector2d>& shape_offsets_leader_m, RobotIndex self, const RobotModel& robot,
-                 double control_period_s);
+                 const std::vector<Eigen::Vector2d>& shape_offsets_leader_m, RobotIndex self, const RobotModel& robot);
 
   /// Followers, before the environment force: records the own track, decides giving way
   /// and stall relief for this cycle (diag->giving_way, diag->stall_relief).
@@ -37,15 +36,16 @@ class SafetyGovernor {
               ControlDiagnostics* diag);
 
   /// The caps on this cycle's command: the braking limit's when it is on and there is a
-  /// scan (`placed_scan`, as EnvironmentStage placed it), then giving way's.
+  /// scan (`placed_scan`, as EnvironmentStage placed it), then giving way's. The command
+  /// may stay on for `hold_s` [s] (CommandHold).
   SpeedCaps limit(const ControlInput& input, const InputCheck& inputs, const LaserScan* placed_scan,
-                  const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s,
+                  const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s, double hold_s,
                   ControlDiagnostics* diag);
 
   /// The reverse speed of a back-off this cycle [m/s], or nullopt when the follower is not
   /// backing off, or has no room left (which ends the back-off). Call after limit().
   std::optional<double> back_off_speed_mps(const ControlInput& input, const MemoryFrame::Update& frame,
-                                           bool has_scan, ControlDiagnostics* diag);
+                                           bool has_scan, double hold_s, ControlDiagnostics* diag);
 
   /// The memory's frame changed or jumped: forget remembered returns and the own track.
   void forget();
@@ -55,7 +55,6 @@ class SafetyGovernor {
  private:
   SafetyGovernorOptions options_;
   RobotModel robot_;
-  double control_period_s_;
   BrakingLimit braking_limit_;
   GiveWay give_way_;
   StallRelief stall_relief_;
