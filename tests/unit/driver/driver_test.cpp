@@ -297,6 +297,33 @@ TEST(DriverCore, TheMemoryUsesTheOutputDevicesOdometryWhileItIsFresh) {
   EXPECT_FALSE(without[0] || without[9]);
 }
 
+// A scan that arrives after the odometry has moved on was taken from where the robot was
+// at its stamp: between odometry stamped 0.0 s (heading 0) and 0.3 s (heading 0.5 rad), a
+// scan stamped 0.1 s is placed from heading 1/6 rad, so the corridor's walls (1 m off on
+// either side when it was taken) lie 1 m off along the normal turned by 1/3 rad in the
+// robot's frame now. The cycles run 50 ms after the odometry: its stamps are the ones that
+// count.
+TEST(DriverCore, ALateScanIsPlacedAtTheOdometrysPoseOfItsStamp) {
+  DriverCore core(parse_driver_options(block("left")));
+  const auto feed_states = [&](double t, double heading_rad) {
+    core.on_own_state(t, {0.0, 0.0, heading_rad}, {});
+    core.on_odometry(t, {0.0, 0.0, heading_rad});
+    core.on_teammate_state(0, t, {1.2, -0.9, 0.0}, {});
+    core.on_teammate_state(2, t, {0.0, -1.8, 0.0}, {});
+  };
+  feed_states(0.0, 0.0);
+  core.on_scan(0.0, corridor_scan(), Pose2{});
+  ASSERT_EQ(core.cycle(0.05).safe_stop, SafeStopReason::kNone);
+  feed_states(0.3, 0.5);
+  core.on_scan(0.1, corridor_scan(), Pose2{});
+  ASSERT_EQ(core.cycle(0.35).safe_stop, SafeStopReason::kNone);
+  const std::vector<Eigen::Vector2d>& kept = core.diagnostics().scan.kept.points_robot_m;
+  ASSERT_GT(kept.size(), 20u);
+  const double turned_rad = 0.5 - 0.5 / 3.0;
+  const Eigen::Vector2d normal(std::sin(turned_rad), std::cos(turned_rad));
+  for (const Eigen::Vector2d& q : kept) EXPECT_NEAR(std::abs(q.dot(normal)), 1.0, 1e-9) << q.transpose();
+}
+
 TEST(DriverCore, UsedScanKeepsOnlyTheReturnsTheStackUsed) {
   DriverCore core(parse_driver_options(block("left")));
   core.on_own_state(0.0, {0.0, 0.0, 0.0}, {});
