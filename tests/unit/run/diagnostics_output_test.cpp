@@ -105,7 +105,9 @@ TEST_F(DiagnosticsFile, HoldsEveryCycleOfEveryRobotWithWhatItsControllerUsed) {
     // The braking limit's bounds: a length or angle, or null where nothing bounds them.
     for (const char* key : {"free_distance_ahead_m", "free_turn_left_rad", "free_turn_right_rad"}) {
       ASSERT_TRUE(record.contains(key)) << key;
-      if (!record[key].is_null()) EXPECT_GE(record[key].get<double>(), 0.0) << key;
+      if (!record[key].is_null()) {
+        EXPECT_GE(record[key].get<double>(), 0.0) << key;
+      }
       bounded += record[key].is_null() ? 0 : 1;
     }
     with_returns += returns.empty() ? 0 : 1;

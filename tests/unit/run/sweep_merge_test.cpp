@@ -128,7 +128,9 @@ TEST_F(SweepMerge, AKeptFailedRunStaysFoundFromTheMergedSummary) {
   EXPECT_TRUE(fs::path(kept.replay_dir).is_absolute()) << kept.replay_dir;
   EXPECT_TRUE(fs::is_directory(kept.replay_dir)) << kept.replay_dir;
   for (const SweepRun& r : merged.result.runs) {
-    if (r.seed != kept.seed) EXPECT_TRUE(r.replay_dir.empty()) << r.seed;
+    if (r.seed != kept.seed) {
+      EXPECT_TRUE(r.replay_dir.empty()) << r.seed;
+    }
   }
   // Written and read again, the merged summary names the same folder.
   const SweepOutput reread = read_sweep_output(write("merged", merged.result, merged.header));
