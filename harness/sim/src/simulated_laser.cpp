@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "formation/common/rigid_transform2.h"
-
 namespace harness {
 
 SimulatedLaser::SimulatedLaser(const LaserModel& model, std::mt19937_64 generator)
@@ -62,7 +60,7 @@ formation::LaserScan SimulatedLaser::scan(const formation::Pose2& T_world_robot,
   scan.ranges_m.resize(beams);
   const formation::Pose2 T_world_sensor = T_world_robot.compose(model_.T_robot_sensor);
   const Eigen::Vector2d origin = T_world_sensor.translation_m;
-  const formation::RigidTransform2 world_sensor(T_world_sensor);
+  const formation::RigidTransform2 world_sensor = T_world_sensor.rigid_transform();
   for (std::size_t k = 0; k < beams; ++k) {
     beam_directions_world_[k] = world_sensor.rotate_to_parent(beam_directions_sensor_[k]);
   }

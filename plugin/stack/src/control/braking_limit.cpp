@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "formation/common/rigid_transform2.h"
-
 namespace formation {
 namespace {
 
@@ -25,7 +23,7 @@ constexpr double kOutlineSpacing_m = 0.05;
 void append_footprint_outline(const Pose2& T_robot_zone, const Footprint& footprint,
                               std::vector<Eigen::Vector2d>* points_robot_m) {
   const double hl = 0.5 * footprint.length_m, hw = 0.5 * footprint.width_m;
-  const RigidTransform2 robot_zone(T_robot_zone);
+  const RigidTransform2 robot_zone = T_robot_zone.rigid_transform();
   const Eigen::Vector2d corners[4] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
   for (int c = 0; c < 4; ++c) {
     const Eigen::Vector2d& a = corners[c];
@@ -93,7 +91,7 @@ void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, c
     const Pose2 T_robot_zone{T_world_robot.inverse_transform_point(T_world_zone.translation_m),
                              T_world_zone.heading_rad - T_world_robot.heading_rad};
     append_footprint_outline(T_robot_zone, teammate_zone, &obstacles_.points_robot_m);
-    teammate_zones_.push_back({RigidTransform2(T_robot_zone), teammate_zone});
+    teammate_zones_.push_back({T_robot_zone.rigid_transform(), teammate_zone});
   }
   // Ground the scan no longer shows, beside and behind the robot, is taken from the
   // remembered returns. A return on a teammate's zone is not remembered: the radio places

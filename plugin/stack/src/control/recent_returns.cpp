@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "formation/common/angle.h"
-#include "formation/common/rigid_transform2.h"
 
 namespace formation {
 namespace {
@@ -41,7 +40,8 @@ RecentReturns::RecentReturns(double memory_s, double radius_m) : memory_s_(memor
 
 void RecentReturns::append_unseen(const LaserScan& scan, const Pose2& T_memory_robot,
                                   std::vector<Eigen::Vector2d>* points_robot_m) const {
-  const RigidTransform2 memory_robot(T_memory_robot), robot_sensor(scan.T_robot_sensor);
+  const RigidTransform2 memory_robot = T_memory_robot.rigid_transform();
+  const RigidTransform2 robot_sensor = scan.T_robot_sensor.rigid_transform();
   for (const Entry& entry : entries_) {
     if (clock_s_ - entry.clock_s > memory_s_) continue;
     const Eigen::Vector2d p_robot = memory_robot.inverse_transform_point(entry.point_memory_m);
@@ -69,7 +69,7 @@ void RecentReturns::record(const std::vector<Eigen::Vector2d>& returns_robot_m, 
   if (!any_recorded_ || scan_stamp_s > last_stamp_s_) {
     any_recorded_ = true;
     last_stamp_s_ = scan_stamp_s;
-    const RigidTransform2 memory_robot(T_memory_robot);
+    const RigidTransform2 memory_robot = T_memory_robot.rigid_transform();
     for (const Eigen::Vector2d& p_robot : returns_robot_m) {
       const Eigen::Vector2d p_memory = memory_robot.transform_point(p_robot);
       // Cells are indexed in 32 bits a side: 2 cm cells reach 40 000 km from the origin.

@@ -2,14 +2,12 @@
 
 #include <cmath>
 
-#include "formation/common/rigid_transform2.h"
-
 namespace formation {
 
 void extract_scan_points(const LaserScan& scan, double security_distance_m, ScanPoints* out) {
   out->clear();
   const double security_distance_sq = security_distance_m * security_distance_m;
-  const RigidTransform2 T_robot_sensor(scan.T_robot_sensor);
+  const RigidTransform2 T_robot_sensor = scan.T_robot_sensor.rigid_transform();
   for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
     const double range_m = scan.ranges_m[k];
     if (scan.reading_kind(k) != ReadingKind::kReturn) {

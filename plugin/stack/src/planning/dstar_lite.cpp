@@ -50,12 +50,10 @@ DStarLite::Key DStarLite::calculate_key(const CellIndex& c) const {
 
 DStarLite::Neighbourhood DStarLite::neighbourhood(const CellIndex& centre) const {
   Neighbourhood around;
-  for (int dy = -1, k = 0; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx, ++k) {
-      const CellIndex c{centre.x + dx, centre.y + dy};
-      around.inside[k] = window_.contains(c);
-      around.blocked[k] = around.inside[k] && map_.blocked(c);
-    }
+  for (int k = 0; k < 9; ++k) {
+    const CellIndex c = neighbour(centre, k);
+    around.inside[k] = window_.contains(c);
+    around.blocked[k] = around.inside[k] && map_.blocked(c);
   }
   return around;
 }
@@ -70,6 +68,10 @@ DStarLite::Cost DStarLite::edge_cost(const Neighbourhood& around, int k) {
     return kDiagonalCost;
   }
   return kSideCost;
+}
+
+DStarLite::Cost DStarLite::cost_through(const CellIndex& centre, const Neighbourhood& around, int k) const {
+  return add(edge_cost(around, k), g_[window_.slot(neighbour(centre, k))]);
 }
 
 DStarLite::Neighbours DStarLite::neighbours(const CellIndex& c) const {
@@ -99,9 +101,7 @@ void DStarLite::update_vertex(const CellIndex& c) {
     const Neighbourhood around = neighbourhood(c);
     if (!around.blocked[4]) {
       for (int k = 0; k < 9; ++k) {
-        if (k == 4 || !around.inside[k]) continue;
-        const CellIndex n{c.x + k % 3 - 1, c.y + k / 3 - 1};
-        best = std::min(best, add(edge_cost(around, k), g_[window_.slot(n)]));
+        if (k != 4 && around.inside[k]) best = std::min(best, cost_through(c, around, k));
       }
     }
     rhs_[s] = best;
@@ -143,14 +143,18 @@ void DStarLite::set_goal(const CellIndex& goal) {
   push(goal);
 }
 
-void DStarLite::cells_changed(const std::vector<CellIndex>& cells) {
-  if (!goal_) return;
-  begin_batch();
+void DStarLite::update_with_neighbours(const std::vector<CellIndex>& cells) {
   for (const CellIndex& c : cells) {
     if (!window_.contains(c)) continue;
     update_vertex_once(c);
     for (const CellIndex& n : neighbours(c)) update_vertex_once(n);
   }
+}
+
+void DStarLite::cells_changed(const std::vector<CellIndex>& cells) {
+  if (!goal_) return;
+  begin_batch();
+  update_with_neighbours(cells);
 }
 
 void DStarLite::window_moved(const std::vector<CellIndex>& entered) {
@@ -163,7 +167,8 @@ void DStarLite::window_moved(const std::vector<CellIndex>& entered) {
   }
   // The cells that entered are new vertices, and the cells along the window's edge lost
   // the neighbours that left: both get their lookahead recomputed.
-  cells_changed(entered);  // begins the batch the border joins
+  begin_batch();
+  update_with_neighbours(entered);
   const CellIndex min = window_.min_cell();
   const int n = window_.size();
   for (int k = 0; k < n; ++k) {
@@ -227,11 +232,10 @@ std::vector<Eigen::Vector2d> DStarLite::path() const {
     const Neighbourhood around = neighbourhood(c);
     for (int k = 0; k < 9; ++k) {
       if (k == 4 || !around.inside[k]) continue;
-      const CellIndex n{c.x + k % 3 - 1, c.y + k / 3 - 1};
-      const Cost cost = add(edge_cost(around, k), g_[window_.slot(n)]);
+      const Cost cost = cost_through(c, around, k);
       if (cost < best_cost) {
         best_cost = cost;
-        best = n;
+        best = neighbour(c, k);
       }
     }
     if (best == c || best_cost >= kInf) return {};

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "formation/common/rigid_transform2.h"
+
 namespace formation {
 
 /// A rigid transform in the plane: the pose of frame B expressed in frame A,
@@ -26,23 +28,22 @@ struct Pose2 {
   /// Unit vector of B's x axis, expressed in A.
   Eigen::Vector2d x_axis() const { return {std::cos(heading_rad), std::sin(heading_rad)}; }
 
+  /// The transform as a matrix and a translation, to map many points with one rotation.
+  RigidTransform2 rigid_transform() const { return RigidTransform2(rotation(), translation_m); }
+
   /// Maps a point p_B (in B) to p_A [m].
-  Eigen::Vector2d transform_point(const Eigen::Vector2d& p_B) const {
-    return translation_m + rotation() * p_B;
-  }
+  Eigen::Vector2d transform_point(const Eigen::Vector2d& p_B) const { return rigid_transform().transform_point(p_B); }
 
   /// Maps a point p_A (in A) to p_B [m].
   Eigen::Vector2d inverse_transform_point(const Eigen::Vector2d& p_A) const {
-    return rotation().transpose() * (p_A - translation_m);
+    return rigid_transform().inverse_transform_point(p_A);
   }
 
   /// Rotates a free vector (velocity, force) from B to A; units unchanged.
-  Eigen::Vector2d rotate_to_parent(const Eigen::Vector2d& v_B) const { return rotation() * v_B; }
+  Eigen::Vector2d rotate_to_parent(const Eigen::Vector2d& v_B) const { return rigid_transform().rotate_to_parent(v_B); }
 
   /// Rotates a free vector from A to B; units unchanged.
-  Eigen::Vector2d rotate_to_child(const Eigen::Vector2d& v_A) const {
-    return rotation().transpose() * v_A;
-  }
+  Eigen::Vector2d rotate_to_child(const Eigen::Vector2d& v_A) const { return rigid_transform().rotate_to_child(v_A); }
 
   /// T_A_C = T_A_B * T_B_C.
   Pose2 compose(const Pose2& T_B_C) const {

@@ -2,16 +2,16 @@
 
 #include <Eigen/Core>
 
-#include "formation/common/pose2.h"
-
 namespace formation {
 
-/// T_A_B of a Pose2 with its rotation matrix evaluated once, for loops that map many
-/// points or vectors: the same arithmetic as Pose2's own methods (so the same bits),
-/// without a sine and a cosine per point.
+/// T_A_B as a rotation matrix R_A_B and a translation (the origin of B in A, m): the one
+/// place a plane transform's arithmetic is written. Pose2's own methods go through it;
+/// a loop that maps many points with one pose keeps Pose2::rigid_transform(), evaluated
+/// once, and so gets the same bits without a sine and a cosine per point.
 class RigidTransform2 {
  public:
-  explicit RigidTransform2(const Pose2& T_A_B) : R_A_B_(T_A_B.rotation()), translation_m_(T_A_B.translation_m) {}
+  RigidTransform2(const Eigen::Matrix2d& R_A_B, const Eigen::Vector2d& translation_m)
+      : R_A_B_(R_A_B), translation_m_(translation_m) {}
 
   /// Maps a point p_B (in B) to p_A [m].
   Eigen::Vector2d transform_point(const Eigen::Vector2d& p_B) const { return translation_m_ + R_A_B_ * p_B; }
@@ -21,6 +21,8 @@ class RigidTransform2 {
   }
   /// Rotates a free vector from B to A; units unchanged.
   Eigen::Vector2d rotate_to_parent(const Eigen::Vector2d& v_B) const { return R_A_B_ * v_B; }
+  /// Rotates a free vector from A to B; units unchanged.
+  Eigen::Vector2d rotate_to_child(const Eigen::Vector2d& v_A) const { return R_A_B_.transpose() * v_A; }
 
  private:
   Eigen::Matrix2d R_A_B_;

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "formation/common/laser_scan.h"
-#include "formation/common/rigid_transform2.h"
 #include "formation/control/control_input.h"
 #include "formation/control/free_arc.h"
 #include "formation/control/input_check.h"

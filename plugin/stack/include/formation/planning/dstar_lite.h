@@ -83,8 +83,12 @@ class DStarLite {
     std::array<bool, 9> blocked{};
   };
   Neighbourhood neighbourhood(const CellIndex& centre) const;
+  /// Cell k of the neighbourhood of `centre`.
+  static CellIndex neighbour(const CellIndex& centre, int k) { return {centre.x + k % 3 - 1, centre.y + k / 3 - 1}; }
   /// Cost of the move from the centre of `around` to its cell k (inside the window).
   static Cost edge_cost(const Neighbourhood& around, int k);
+  /// Cost to the goal through cell k of `around`, the neighbourhood of `centre`.
+  Cost cost_through(const CellIndex& centre, const Neighbourhood& around, int k) const;
 
   Cost heuristic(const CellIndex& a, const CellIndex& b) const;
   Key calculate_key(const CellIndex& c) const;
@@ -94,6 +98,8 @@ class DStarLite {
   /// each cell's rhs and key depend only on its neighbours' g, whatever the order.
   void update_vertex_once(const CellIndex& c);
   void begin_batch();
+  // update_vertex_once on each cell inside the window and on its neighbours.
+  void update_with_neighbours(const std::vector<CellIndex>& cells);
   void push(const CellIndex& c);
   void reset_slot(std::size_t slot);
   CellIndex world_cell_of_slot(std::size_t slot) const;
