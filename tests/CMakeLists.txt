@@ -37,6 +37,7 @@ if(FORMATION_BUILD_TESTS)
     unit/control/formation_controller_test.cpp
     unit/control/free_arc_test.cpp
     unit/control/held_scan_test.cpp
+    unit/control/link_detour_test.cpp
     unit/control/own_track_test.cpp
     unit/control/pipeline_stages_test.cpp
     unit/control/stall_relief_test.cpp

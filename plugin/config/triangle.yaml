@@ -70,6 +70,10 @@ controller:
     teammate_timeout_s: 1.0
     scan_timeout_s: 0.5
     stale_teammate_policy: brake
+  link_detour:             # a stalled follower's blocked links pull along the teammates' trails
+    enabled: true
+    trail_spacing_m: 0.1   # a trail keeps a teammate's position every this far
+    trail_length_m: 10.0   # ... over this much of its way
   governor:
     braking_limit:         # speeds that stop the footprint short of every return, remembered return and teammate
       enabled: true

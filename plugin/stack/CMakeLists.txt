@@ -11,6 +11,7 @@ add_library(formation_stack SHARED
   src/control/give_way.cpp
   src/control/held_scan.cpp
   src/control/input_check.cpp
+  src/control/link_detour.cpp
   src/control/memory_frame.cpp
   src/control/own_track.cpp
   src/control/recent_returns.cpp

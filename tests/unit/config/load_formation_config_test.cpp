@@ -268,6 +268,26 @@ TEST(LoadFormationConfig, ReadsTheStallReliefOptions) {
   expect_rejected(with_stall("enabled: later"), {stall + "enabled", "later"});
 }
 
+TEST(LoadFormationConfig, ReadsTheLinkDetourOptions) {
+  const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
+  EXPECT_TRUE(defaults.controller.link_detour.enabled);
+  EXPECT_DOUBLE_EQ(defaults.controller.link_detour.trail_spacing_m, 0.1);
+  EXPECT_DOUBLE_EQ(defaults.controller.link_detour.trail_length_m, 10.0);
+  const FormationConfig config = parse_formation_config(
+      with("controller: {link_detour: {enabled: false, trail_spacing_m: 0.2, trail_length_m: 6}}\n"), "team.yaml");
+  EXPECT_FALSE(config.controller.link_detour.enabled);
+  EXPECT_DOUBLE_EQ(config.controller.link_detour.trail_spacing_m, 0.2);
+  EXPECT_DOUBLE_EQ(config.controller.link_detour.trail_length_m, 6.0);
+  const std::string detour = "controller.link_detour.";
+  const auto with_detour = [](const std::string& entry) {
+    return with("controller: {link_detour: {" + entry + "}}\n");
+  };
+  expect_rejected(with_detour("trail_spacing_m: 0"), {detour + "trail_spacing_m", "must be > 0", "0"});
+  expect_rejected(with_detour("trail_spacing_m: 0.5, trail_length_m: 0.5"),
+                  {detour + "trail_length_m", "must be > 0.5", "0.5"});
+  expect_rejected(with_detour("trail: 3"), {detour + "trail", "unknown key"});
+}
+
 TEST(LoadFormationConfig, ReadsTheStallBackOffOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
   EXPECT_TRUE(defaults.controller.governor.stall_relief.back_off);

@@ -76,7 +76,8 @@ TEST(StructureStage, IsEquationOneWithTheLeadersHeadingAsTheReference) {
   ControlDiagnostics diag;
   ASSERT_EQ(inputs.check(input, &diag), std::nullopt);
 
-  StructureStage(config.formation, config.gains, 1).compute(input, inputs, &diag);
+  StructureStage(config.formation, config.gains, config.controller.link_detour, 1, config.robot.footprint)
+      .compute(input, inputs, {}, &diag);
   StructureForce expected;
   compute_structure_force(config.formation, config.gains, 1, inputs.endpoints(), 0.4, &expected);
   EXPECT_EQ(diag.structure.total_world_N, expected.total_world_N);

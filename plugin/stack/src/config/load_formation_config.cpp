@@ -297,6 +297,14 @@ void read_inputs(const Context& ctx, const YAML::Node& node, InputCheckOptions* 
   r.finish();
 }
 
+void read_link_detour(const Context& ctx, const YAML::Node& node, LinkDetourOptions* d) {
+  MapReader r(ctx, node, "controller.link_detour");
+  d->enabled = r.boolean("enabled", d->enabled);
+  d->trail_spacing_m = r.real("trail_spacing_m", d->trail_spacing_m, positive());
+  d->trail_length_m = r.real("trail_length_m", d->trail_length_m, greater_than(d->trail_spacing_m));
+  r.finish();
+}
+
 void read_governor(const Context& ctx, const YAML::Node& node, SafetyGovernorOptions* g) {
   MapReader r(ctx, node, "controller.governor");
   MapReader b(ctx, r.child("braking_limit"), "controller.governor.braking_limit");
@@ -335,6 +343,7 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
   c->max_total_force_N = r.real("max_total_force_N", c->max_total_force_N, positive());
   c->drive_backward = r.boolean("drive_backward", c->drive_backward);
   read_inputs(ctx, r.child("inputs"), &c->inputs);
+  read_link_detour(ctx, r.child("link_detour"), &c->link_detour);
   read_governor(ctx, r.child("governor"), &c->governor);
   r.finish();
 }

@@ -26,7 +26,7 @@ FormationController::FormationController(const ControlCycleConfig& config, Robot
       max_total_force_N_(config.controller.max_total_force_N),
       robot_limits_(config.robot.limits),
       inputs_(config.formation, self, config.controller.inputs),
-      structure_(config.formation, config.gains, self),
+      structure_(config.formation, config.gains, config.controller.link_detour, self, config.robot.footprint),
       environment_(config.scan, config.environment),
       governor_(config.controller.governor, config.formation, config.shape_offsets_leader_m, self, config.robot),
       motion_(config.robot.dynamics, generator_limits(config)),
@@ -65,18 +65,28 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
 
   if (const std::optional<SafeStopReason> stop = inputs_.check(input, &diag)) return brake(*stop, out);
   const Pose2& T_world_robot = input.own.T_world_robot;
-  structure_.compute(input, inputs_, &diag);
+
+  // A follower's scan, and the leader's when the governor uses it (its planner has its own).
+  const LaserScan* scan = nullptr;
+  MemoryFrame::Update frame;
+  if (!is_leader() || (governor_.braking_limit_on() && input.scan != nullptr)) {
+    frame = update_memory_frame(input);
+    scan = &environment_.perceive(*input.scan, frame, &diag.scan);
+  }
+  // Giving way and stall relief are decided first: a stalled follower's links detour.
+  if (!is_leader()) governor_.assess(input, inputs_, frame, &diag);
+  known_obstacles_robot_m_.clear();
+  if (scan != nullptr && diag.stall_relief) {
+    known_obstacles_robot_m_ = diag.scan.kept.points_robot_m;
+    governor_.append_remembered_unseen(*scan, frame, &known_obstacles_robot_m_);
+  }
+  structure_.compute(input, inputs_, known_obstacles_robot_m_, &diag);
 
   // F_L = G_L + SD_L (eq. 6); F_i = SD_i + D_i + E_i (eq. 5).
   Eigen::Vector2d total_world_N = diag.structure.total_world_N;
-  const LaserScan* scan = nullptr;
-  MemoryFrame::Update frame;
   if (is_leader()) {
     total_world_N += input.attraction.force_world_N;
   } else {
-    frame = update_memory_frame(input);
-    scan = &environment_.perceive(*input.scan, frame, &diag.scan);
-    governor_.assess(input, inputs_, frame, &diag);
     std::optional<LeaderView> leader_view;
     if (inputs_.leader_fresh()) {
       const Pose2& T_world_leader = input.team[leader_]->T_world_robot;
@@ -92,11 +102,6 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_saturated = total.saturated;
   diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
 
-  // The leader's scan went to its planner; the governor needs its points as well.
-  if (is_leader() && governor_.braking_limit_on() && input.scan != nullptr) {
-    frame = update_memory_frame(input);
-    scan = &environment_.perceive(*input.scan, frame, &diag.scan);
-  }
   const double hold_s = command_hold_.hold_s();
   const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, hold_s, &diag);
   if (const std::optional<double> back_off_mps =

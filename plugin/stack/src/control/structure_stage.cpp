@@ -2,10 +2,12 @@
 
 namespace formation {
 
-StructureStage::StructureStage(const FormationSpec& spec, const StructureGains& gains, RobotIndex self)
-    : spec_(spec), gains_(gains), self_(self) {}
+StructureStage::StructureStage(const FormationSpec& spec, const StructureGains& gains, const LinkDetourOptions& detour,
+                               RobotIndex self, const Footprint& footprint)
+    : spec_(spec), gains_(gains), self_(self), detour_(detour, spec, self, footprint) {}
 
-void StructureStage::compute(const ControlInput& input, const InputCheck& inputs, ControlDiagnostics* diag) const {
+void StructureStage::compute(const ControlInput& input, const InputCheck& inputs,
+                             const std::vector<Eigen::Vector2d>& obstacles_robot_m, ControlDiagnostics* diag) {
   const bool is_leader = self_ == spec_.leader;
   // Torsional angles (eq. 3) are measured from the world's x axis, or from the leader's
   // heading. Under kLeaderHeading the leader feels no torsional force: the angles are in
@@ -18,7 +20,10 @@ void StructureStage::compute(const ControlInput& input, const InputCheck& inputs
   } else if (inputs.leader_fresh() && !is_leader) {
     reference_heading_rad = input.team[spec_.leader]->T_world_robot.heading_rad;
   }
-  compute_structure_force(spec_, gains_, self_, inputs.endpoints(), reference_heading_rad, &diag->structure);
+  detour_.apply(inputs.endpoints(), input.own.T_world_robot, obstacles_robot_m, diag->stall_relief, &linear_endpoints_,
+                &detoured_);
+  compute_structure_force(spec_, gains_, self_, inputs.endpoints(), linear_endpoints_, detoured_, reference_heading_rad,
+                          &diag->structure);
   if (!is_leader) diag->damping_world_N = body_damping_force_world(input.own.velocity_world_mps(), gains_);
 }
 

@@ -42,6 +42,15 @@ Eigen::Vector2d body_damping_force_world(const Eigen::Vector2d& v_world_mps,
 void compute_structure_force(const FormationSpec& spec, const StructureGains& gains, RobotIndex self,
                              const std::vector<std::optional<LinkEndpoint>>& endpoints,
                              std::optional<double> reference_heading_rad, StructureForce* out) {
+  compute_structure_force(spec, gains, self, endpoints, endpoints, std::vector<bool>(endpoints.size(), false),
+                          reference_heading_rad, out);
+}
+
+void compute_structure_force(const FormationSpec& spec, const StructureGains& gains, RobotIndex self,
+                             const std::vector<std::optional<LinkEndpoint>>& endpoints,
+                             const std::vector<std::optional<LinkEndpoint>>& linear_endpoints,
+                             const std::vector<bool>& detoured, std::optional<double> reference_heading_rad,
+                             StructureForce* out) {
   out->total_world_N.setZero();
   out->links.clear();
   const LinkEndpoint& me = *endpoints[self];
@@ -54,11 +63,11 @@ void compute_structure_force(const FormationSpec& spec, const StructureGains& ga
   for (std::size_t k = 0; k < spec.linear_links.size(); ++k) {
     const LinearLink& link = spec.linear_links[k];
     const std::optional<RobotIndex> other = other_end(link.a, link.b);
-    if (!other || !endpoints[*other]) continue;
+    if (!other || !linear_endpoints[*other]) continue;
     const SaturatedVector force = saturate_norm(
-        linear_link_force_world(me, *endpoints[*other], link.rest_distance_m, gains),
+        linear_link_force_world(me, *linear_endpoints[*other], link.rest_distance_m, gains),
         gains.max_link_force_N);
-    out->links.push_back({LinkForce::Kind::kLinear, k, *other, force.value, force.saturated});
+    out->links.push_back({LinkForce::Kind::kLinear, k, *other, force.value, force.saturated, detoured[*other]});
     out->total_world_N += force.value;
   }
 

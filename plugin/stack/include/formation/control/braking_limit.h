@@ -89,6 +89,12 @@ class BrakingLimit {
 
   /// The memory's frame changed or jumped: forget the remembered returns.
   void forget() { recent_returns_.clear(); }
+  /// Appends the remembered returns `placed_scan` does not cover (robot frame at
+  /// frame.T_memory_robot, m), as of the last cycle.
+  void append_remembered_unseen(const LaserScan& placed_scan, const MemoryFrame::Update& frame,
+                                std::vector<Eigen::Vector2d>* points_robot_m) const {
+    recent_returns_.append_unseen(placed_scan, frame.T_memory_robot, points_robot_m);
+  }
   std::size_t remembered_returns() const { return recent_returns_.size(); }
   const BrakingLimitOptions& options() const { return options_; }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "formation/control/input_check.h"
+#include "formation/control/link_detour.h"
 #include "formation/control/safety_governor.h"
 
 namespace formation {
@@ -19,6 +20,7 @@ struct ControllerOptions {
   /// and its sideways part still turns it. True restores the paper's model.
   bool drive_backward = false;
   InputCheckOptions inputs;
+  LinkDetourOptions link_detour;
   SafetyGovernorOptions governor;
 };
 

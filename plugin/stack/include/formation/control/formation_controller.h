@@ -17,9 +17,11 @@ namespace formation {
 /// One robot's control cycle (paper, sections III-V and Fig. 1), a pipeline of named
 /// stages, each with its own options:
 ///
-///   InputCheck -> StructureStage (SD_i, D_i; eq. 1-4) -> EnvironmentStage (scan pipeline,
-///   E_i; eq. 7-9) -> total force, saturated -> SafetyGovernor (braking limit, give-way,
-///   stall relief) -> MotionGenerator (eq. 10-11) -> (v, w).
+///   InputCheck -> EnvironmentStage (scan pipeline) -> SafetyGovernor's assessment (giving
+///   way, stall relief) -> StructureStage (SD_i, D_i; eq. 1-4; a stalled follower's links
+///   detoured round what it knows of) -> EnvironmentStage (E_i; eq. 7-9) -> total force,
+///   saturated -> SafetyGovernor's caps (braking limit, give-way) -> MotionGenerator
+///   (eq. 10-11) -> (v, w).
 ///
 /// Follower: F_i = SD_i + D_i + E_i (eq. 5). Leader: F_L = G_L + SD_L (eq. 6), G_L from
 /// ControlInput::attraction. When InputCheck finds the inputs unusable the robot brakes to
@@ -61,6 +63,7 @@ class FormationController {
   MotionGenerator motion_;
   CommandHold command_hold_;
   std::optional<double> last_cycle_s_;
+  std::vector<Eigen::Vector2d> known_obstacles_robot_m_;  // storage reused
 };
 
 }  // namespace formation

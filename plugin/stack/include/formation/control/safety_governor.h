@@ -47,6 +47,13 @@ class SafetyGovernor {
   std::optional<double> back_off_speed_mps(const ControlInput& input, const MemoryFrame::Update& frame,
                                            bool has_scan, double hold_s, ControlDiagnostics* diag);
 
+  /// Appends the braking limit's remembered returns that `placed_scan` does not cover
+  /// (robot frame at frame.T_memory_robot, m), as of its last cycle; none when it is off.
+  void append_remembered_unseen(const LaserScan& placed_scan, const MemoryFrame::Update& frame,
+                                std::vector<Eigen::Vector2d>* points_robot_m) const {
+    if (braking_limit_on()) braking_limit_.append_remembered_unseen(placed_scan, frame, points_robot_m);
+  }
+
   /// The memory's frame changed or jumped: forget remembered returns and the own track.
   void forget();
   bool braking_limit_on() const { return braking_limit_.options().enabled; }

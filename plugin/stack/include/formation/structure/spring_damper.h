@@ -69,6 +69,8 @@ struct LinkForce {
   /// The link's force after saturation at StructureGains::max_link_force_N.
   Eigen::Vector2d force_world_N = Eigen::Vector2d::Zero();
   bool saturated = false;
+  /// A linear link that saw its other end along a detour (LinkDetour), not straight.
+  bool detoured = false;
 };
 
 /// SD_self of eq. 1, in world [N], and the term of every link it summed.
@@ -90,5 +92,13 @@ struct StructureForce {
 void compute_structure_force(const FormationSpec& spec, const StructureGains& gains, RobotIndex self,
                              const std::vector<std::optional<LinkEndpoint>>& endpoints,
                              std::optional<double> reference_heading_rad, StructureForce* out);
+
+/// The same, with the linear links seeing `linear_endpoints` (a detour's, LinkDetour) and
+/// the torsional links `endpoints`; `detoured[k]` marks robot k's linear links as detoured.
+void compute_structure_force(const FormationSpec& spec, const StructureGains& gains, RobotIndex self,
+                             const std::vector<std::optional<LinkEndpoint>>& endpoints,
+                             const std::vector<std::optional<LinkEndpoint>>& linear_endpoints,
+                             const std::vector<bool>& detoured, std::optional<double> reference_heading_rad,
+                             StructureForce* out);
 
 }  // namespace formation

@@ -34,6 +34,13 @@ inline Check any_value() {
 inline Check non_negative() {
   return [](double v) { return v >= 0.0 ? "" : std::string("must be >= 0"); };
 }
+inline Check greater_than(double low) {
+  return [low](double v) {
+    std::ostringstream problem;
+    problem << "must be > " << low;
+    return v > low ? std::string() : problem.str();
+  };
+}
 inline Check between(double low, double high) {
   return [low, high](double v) {
     std::ostringstream problem;
