@@ -61,24 +61,6 @@ TEST(PlannerReactor, UnreachableGoalStops) {
   EXPECT_FALSE(planner.status().plan_valid);
 }
 
-// On 0.05 m cells a leader 0.25 m from a wall is four cells deep in the 0.45 m margin,
-// beyond the two cells round it: it plans from the best free cell within the margin's width.
-TEST(PlannerReactor, ALeaderDeepInsideTheInflatedMarginPlansFromTheNearestFreeCells) {
-  Scene s;
-  s.prior = s.world.rasterise(s.corridor.grid(0.05));
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
-  planner.set_goal({5.0, 0.0});
-  const RobotState leader = at(0.0, 0.5 * s.corridor.width_m - 0.25);
-  const LaserScan scan = s.world.scan(leader.T_world_robot, s.laser, 0.0);
-  const Attraction a = planner.compute(leader, &scan, 0.0);
-  EXPECT_EQ(a.status, AttractionStatus::kDriving);
-  ASSERT_TRUE(planner.status().plan_valid);
-  const Eigen::Vector2d start = planner.status().global_path.front();
-  EXPECT_LE(0.5 * s.corridor.width_m - start.y(), 0.45 + 0.1);  // just outside the margin
-  EXPECT_GE(0.5 * s.corridor.width_m - start.y(), 0.45);
-  EXPECT_LE((start - leader.T_world_robot.translation_m).norm(), 0.45);
-}
-
 TEST(PlannerReactor, MissingEmptyOrAllNanScansStop) {
   Scene s;
   PlannerReactor planner(s.prior, PlannerReactorOptions{});

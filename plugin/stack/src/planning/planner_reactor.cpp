@@ -134,22 +134,18 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
     status_.plan_valid = false;
     return stop(AttractionStatus::kGoalInObstacle);
   }
-  // A leader inside an obstacle's inflated margin plans from the best free cell beside it:
-  // within two cells, else within the margin's width (it may be deep inside it).
+  // A leader inside an obstacle's inflated margin plans from the best free cell beside it.
   Eigen::Vector2d plan_start = p;
   const CellIndex leader_cell = g.cell_of(p);
   if (global_map_.blocked(leader_cell)) {
     estar_.repair_all();
     double best = std::numeric_limits<double>::infinity();
-    const int widest = 2 + static_cast<int>(std::ceil(global_map_.inflation_radius_m() / g.resolution_m));
-    for (int reach = 2; reach <= widest && !std::isfinite(best); ++reach) {
-      for (int dy = -reach; dy <= reach; ++dy) {
-        for (int dx = -reach; dx <= reach; ++dx) {
-          const CellIndex c{leader_cell.x + dx, leader_cell.y + dy};
-          if (g.contains(c) && estar_.value(c) < best) {
-            best = estar_.value(c);
-            plan_start = g.centre_of(c);
-          }
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const CellIndex c{leader_cell.x + dx, leader_cell.y + dy};
+        if (g.contains(c) && estar_.value(c) < best) {
+          best = estar_.value(c);
+          plan_start = g.centre_of(c);
         }
       }
     }
