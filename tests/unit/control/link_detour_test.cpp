@@ -37,13 +37,17 @@ std::vector<std::optional<LinkEndpoint>> endpoints_with_mate_at(const Eigen::Vec
   return {LinkEndpoint{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}, LinkEndpoint{mate_m, {0.3, 0.0}}};
 }
 
-// The mate went along y = 1 from x = 0 to x = 2, then down to (2, 0), behind the wall.
-void walk_the_mate(LinkDetour* detour, bool stalled, std::vector<std::optional<LinkEndpoint>>* seen,
-                   std::vector<bool>* detoured) {
+// The mate's way: along y = 1 from x = 0 to x = 2, then down to (2, 0), behind the wall.
+std::vector<Eigen::Vector2d> mate_way() {
   std::vector<Eigen::Vector2d> way;
   for (int i = 0; i <= 20; ++i) way.emplace_back(0.1 * i, 1.0);
   for (int i = 1; i <= 10; ++i) way.emplace_back(2.0, 1.0 - 0.1 * i);
-  for (const Eigen::Vector2d& p : way) {
+  return way;
+}
+
+void walk_the_mate(LinkDetour* detour, bool stalled, std::vector<std::optional<LinkEndpoint>>* seen,
+                   std::vector<bool>* detoured) {
+  for (const Eigen::Vector2d& p : mate_way()) {
     detour->apply(endpoints_with_mate_at(p), Pose2{}, wall(), stalled, seen, detoured);
   }
 }
@@ -119,10 +123,7 @@ TEST(LinkDetour, ObstaclesAreTakenInTheRobotsFrame) {
   const Pose2 T_world_robot{{0.0, 0.0}, M_PI / 2.0};
   std::vector<Eigen::Vector2d> wall_robot;
   for (const Eigen::Vector2d& p : wall()) wall_robot.push_back(T_world_robot.inverse_transform_point(p));
-  std::vector<Eigen::Vector2d> way;
-  for (int i = 0; i <= 20; ++i) way.emplace_back(0.1 * i, 1.0);
-  for (int i = 1; i <= 10; ++i) way.emplace_back(2.0, 1.0 - 0.1 * i);
-  for (const Eigen::Vector2d& p : way) {
+  for (const Eigen::Vector2d& p : mate_way()) {
     detour.apply(endpoints_with_mate_at(p), T_world_robot, wall_robot, true, &seen, &detoured);
   }
   ASSERT_TRUE(detoured[1]);
