@@ -76,7 +76,7 @@ TEST(LinkDetour, AFollowerThatIsNotStalledKeepsTheStraightLink) {
   std::vector<bool> detoured;
   walk_the_mate(&detour, false, &seen, &detoured);
   EXPECT_FALSE(detoured[1]);
-  EXPECT_EQ(seen[1]->p_world_m, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(seen[1]->p_world_m, mate_way().back());  // as the radio gave it
 }
 
 TEST(LinkDetour, OffItKeepsTheStraightLink) {
@@ -87,7 +87,7 @@ TEST(LinkDetour, OffItKeepsTheStraightLink) {
   std::vector<bool> detoured;
   walk_the_mate(&detour, true, &seen, &detoured);
   EXPECT_FALSE(detoured[1]);
-  EXPECT_EQ(seen[1]->p_world_m, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(seen[1]->p_world_m, mate_way().back());  // as the radio gave it
 }
 
 TEST(LinkDetour, AClearLineAndReturnsOnTheMateItselfKeepTheStraightLink) {
@@ -111,7 +111,7 @@ TEST(LinkDetour, WithNoClearPointOnTheTrailTheLinkStaysStraight) {
   std::vector<bool> detoured;
   walk_the_mate(&detour, true, &seen, &detoured);
   EXPECT_FALSE(detoured[1]);
-  EXPECT_EQ(seen[1]->p_world_m, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(seen[1]->p_world_m, mate_way().back());  // as the radio gave it
 }
 
 // In the robot's own frame: the same wall and trail seen by a robot turned a quarter turn
