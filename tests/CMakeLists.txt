@@ -19,7 +19,7 @@ if(FORMATION_BUILD_TESTS)
   formation_test(structure_test
     unit/structure/spring_damper_test.cpp
     unit/structure/overdamped_link_test.cpp)
-  formation_test(motion_test unit/motion/motion_generator_test.cpp)
+  formation_test(motion_test unit/motion/motion_generator_test.cpp unit/robot/base_response_test.cpp)
   formation_test(environment_test
     unit/environment/scan_points_test.cpp
     unit/environment/split_and_merge_test.cpp

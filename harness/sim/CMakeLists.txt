@@ -12,7 +12,6 @@ add_library(harness_sim STATIC
   src/segment_world.cpp
   src/corridor_with_door.cpp
   src/kinematic_formation_run.cpp
-  src/narrowing_corridor.cpp
-  src/unicycle.cpp)
+  src/narrowing_corridor.cpp)
 target_include_directories(harness_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(harness_sim PUBLIC formation::stack)

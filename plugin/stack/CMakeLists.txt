@@ -29,6 +29,7 @@ add_library(formation_stack SHARED
   src/environment/split_and_merge.cpp
   src/maps/load_map.cpp
   src/motion/motion_generator.cpp
+  src/robot/base_response.cpp
   src/planning/blockage_diagnosis.cpp
   src/planning/dstar_lite.cpp
   src/planning/estar_planner.cpp

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "harness/sim/unicycle.h"
+#include "formation/robot/base_response.h"
 
 namespace harness {
 
@@ -47,7 +47,7 @@ void KinematicFormationRun::step() {
   const double dt_s = config_.controller.control_period_s;
   for (formation::RobotIndex k = 0; k < count; ++k) {
     const formation::VelocityCommand& command = cycles_[k].output().command;
-    states_[k].T_world_robot = integrate_unicycle(states_[k].T_world_robot, command, dt_s);
+    states_[k].T_world_robot = formation::integrate_unicycle(states_[k].T_world_robot, command, dt_s);
     states_[k].linear_velocity_mps = command.linear_mps;
     states_[k].angular_velocity_radps = command.angular_radps;
   }

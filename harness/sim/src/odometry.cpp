@@ -1,6 +1,6 @@
 #include "harness/sim/odometry.h"
 
-#include "harness/sim/unicycle.h"
+#include "formation/robot/base_response.h"
 
 namespace harness {
 
@@ -16,7 +16,7 @@ void Odometry::integrate(const formation::VelocityCommand& true_velocity, double
   formation::VelocityCommand measured = true_velocity;
   measured.linear_mps *= linear_scale_;
   measured.angular_radps *= angular_scale_;
-  T_odom_robot_ = integrate_unicycle(T_odom_robot_, measured, dt_s);
+  T_odom_robot_ = formation::integrate_unicycle(T_odom_robot_, measured, dt_s);
 }
 
 }  // namespace harness
