@@ -102,6 +102,7 @@ void append_cycle(std::string* out, const RobotCycleRecord& r, const std::vector
   append_bound("free_distance_ahead_m", r.free_distance_ahead_m);
   append_bound("free_turn_left_rad", r.free_turn_left_rad);
   append_bound("free_turn_right_rad", r.free_turn_right_rad);
+  append(out, ",\"sweep_limited\":%d", r.sweep_limited ? 1 : 0);
   *out += ",\"returns_robot_m\":";
   append_points(out, r.returns_robot_m);
   *out += ",\"segments_robot_m\":[";

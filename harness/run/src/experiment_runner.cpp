@@ -37,6 +37,7 @@ RobotCycleRecord cycle_record(double now_s, formation::RobotIndex robot, const f
   r.free_distance_ahead_m = diag.free_distance_ahead_m;
   r.free_turn_left_rad = diag.free_turn_left_rad;
   r.free_turn_right_rad = diag.free_turn_right_rad;
+  r.sweep_limited = diag.sweep_limited;
   r.returns_robot_m = diag.scan.kept.points_robot_m;
   r.segments_robot_m = diag.scan.segments_robot;
   return r;

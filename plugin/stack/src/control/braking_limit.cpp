@@ -15,6 +15,12 @@ constexpr double kTurnMargin_rad = 3.0 * M_PI / 180.0;
 // place, once a corner's bearing reaches it [m]: above the laser's 1 cm noise, since walls
 // that no longer push a relieved follower back let it come closer to a corner.
 constexpr double kReliefTurnBeyondCorners_m = 0.015;
+// The stopping sweep keeps the footprint this far off a point [m]: the laser's 1 cm
+// deviation, below what the caps keep (a corner swings 1.9 cm in the turn's 3 degrees), so
+// that it acts only where their models of the motion fall short. It halves a cap this
+// often to find the fastest clear one.
+constexpr double kSweepMargin_m = 0.01;
+constexpr int kSweepBisections = 6;
 // Spacing of the points laid round a teammate's zone [m].
 constexpr double kOutlineSpacing_m = 0.05;
 
@@ -63,7 +69,7 @@ double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<dou
 }
 
 BrakingLimit::BrakingLimit(const BrakingLimitOptions& options, const RobotModel& robot)
-    : options_(options), robot_(robot), recent_returns_(options.return_memory_s, kHorizon_m) {}
+    : options_(options), robot_(robot), recent_returns_(options.return_memory_s, kHorizon_m), sweep_(robot) {}
 
 void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
                           const MemoryFrame::Update& frame, double hold_s, ControlDiagnostics* diag) {
@@ -164,6 +170,34 @@ SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& input
         slowed_per_m != curvature_of(motion.state(), limits)) {
       diag->free_distance_ahead_m = std::min(diag->free_distance_ahead_m, free_along(slowed_per_m));
       caps.max_forward_mps = speed_within(diag->free_distance_ahead_m);
+    }
+  }
+  // The base answers late and behind its lag, still turning as it did: the forward cap,
+  // then the turn's, come down until the way to rest under the whole command stays clear.
+  const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
+  const auto swept_clear = [&](const SpeedCaps& trial) {
+    return sweep_.clear(points, velocity, motion.state(), motion.preview(force_robot_N, dt_s, trial).command,
+                        robot_.command_latency_s, hold_s, kSweepMargin_m);
+  };
+  // The largest cap in [0, from] whose command's way is clear (0 when none is).
+  const auto largest_clear = [&](double SpeedCaps::*cap, double from) {
+    SpeedCaps trial = caps;
+    trial.*cap = 0.0;
+    if (!swept_clear(trial)) return 0.0;
+    double clear = 0.0, blocked = from;
+    for (int i = 0; i < kSweepBisections; ++i) {
+      trial.*cap = 0.5 * (clear + blocked);
+      (swept_clear(trial) ? clear : blocked) = trial.*cap;
+    }
+    return clear;
+  };
+  const VelocityCommand planned = motion.preview(force_robot_N, dt_s, caps).command;
+  if ((planned.linear_mps != 0.0 || planned.angular_radps != 0.0) && !swept_clear(caps)) {
+    diag->sweep_limited = true;
+    if (planned.linear_mps > 0.0) caps.max_forward_mps = largest_clear(&SpeedCaps::max_forward_mps, planned.linear_mps);
+    if (!swept_clear(caps)) {
+      double SpeedCaps::*turn = planned.angular_radps > 0.0 ? &SpeedCaps::max_left_radps : &SpeedCaps::max_right_radps;
+      caps.*turn = largest_clear(turn, std::abs(planned.angular_radps));
     }
   }
   return caps;

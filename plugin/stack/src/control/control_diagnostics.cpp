@@ -36,6 +36,7 @@ void ControlDiagnostics::reset(double cycle_dt_s, bool leader, std::size_t retur
   free_distance_ahead_m = kInfinity;
   free_turn_left_rad = kInfinity;
   free_turn_right_rad = kInfinity;
+  sweep_limited = false;
   memory_in_odometry_frame = false;
   remembered_returns = returns_remembered;
   giving_way = false;

@@ -62,6 +62,8 @@ struct RobotCycleRecord {
   double free_distance_ahead_m = 0.0;
   double free_turn_left_rad = 0.0;
   double free_turn_right_rad = 0.0;
+  /// The stopping sweep lowered the forward cap (ControlDiagnostics::sweep_limited).
+  bool sweep_limited = false;
   /// The scan's returns inside the security distance that the controller kept [m].
   std::vector<Eigen::Vector2d> returns_robot_m;
   /// The segments fitted to them [m].

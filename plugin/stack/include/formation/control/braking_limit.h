@@ -9,6 +9,7 @@
 #include "formation/control/input_check.h"
 #include "formation/control/memory_frame.h"
 #include "formation/control/recent_returns.h"
+#include "formation/control/stopping_sweep.h"
 #include "formation/environment/scan_points.h"
 #include "formation/motion/motion_generator.h"
 #include "formation/robot/robot_model.h"
@@ -110,6 +111,7 @@ class BrakingLimit {
   BrakingLimitOptions options_;
   RobotModel robot_;
   RecentReturns recent_returns_;
+  StoppingSweep sweep_;
   ScanPoints obstacles_;                                 // this cycle's points, storage reused
   std::vector<TeammateZone> teammate_zones_;             // this cycle's, storage reused
   std::vector<Eigen::Vector2d> static_returns_robot_m_;  // the scan's returns off those zones
