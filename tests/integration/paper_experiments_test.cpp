@@ -8,6 +8,7 @@
 // An observation the stack does not reproduce is a DISABLED_ test here, named for it, so it
 // is listed in every test run, fails when run (--gtest_also_run_disabled_tests) and is to
 // be enabled once the stack shows it; docs/paper-reproduction.md gives the figures.
+#include <cstdint>
 #include <map>
 #include <memory>
 
@@ -40,6 +41,20 @@ const ObservedRun& observed(const std::string& experiment) {
   return *run;
 }
 
+// On how many of the seeds 1..`seeds` the shortened experiment shows observation `id`: for
+// an observation the runs' noise decides near its threshold, which one seed cannot tell.
+int seeds_showing(const std::string& experiment, const std::string& id, int seeds) {
+  Scenario scenario =
+      load_scenario(std::string(FORMATION_SOURCE_DIR) + "/maps/" + experiment + "/" + experiment + "_short.scenario.yaml");
+  int showing = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    scenario.seed = static_cast<std::uint64_t>(seed);
+    const RunResult result = run_scenario(scenario);
+    for (const Observation& o : observe_run(scenario, result)) showing += o.id == id && o.holds ? 1 : 0;
+  }
+  return showing;
+}
+
 ::testing::AssertionResult holds(const std::string& experiment, const std::string& id) {
   for (const Observation& o : observed(experiment).observations) {
     if (o.id != id) continue;
@@ -59,7 +74,12 @@ TEST(ThreeCorridors, IsCollisionFreeAndReachesTheGoal) {
 TEST(ThreeCorridors, DeformsInsideTheNarrowing) {
   EXPECT_TRUE(holds("three_corridors", "deformed_in:narrowing of corridor 2"));
 }
-TEST(ThreeCorridors, TakesItsShapeBackAfterTheNarrowing) { EXPECT_TRUE(holds("three_corridors", "recovers_shape")); }
+// Whether the error is below 10 % by the shortened run's end is decided by each seed's
+// noise: 36 of seeds 1-40 showed it at 8a3cd6a, 32 with the command lead (2026-12-22), and
+// 9 of seeds 1-10 both times, each missing a different one.
+TEST(ThreeCorridors, TakesItsShapeBackAfterTheNarrowing) {
+  EXPECT_GE(seeds_showing("three_corridors", "recovers_shape", 10), 8);
+}
 // Not shown (re-measured 2026-12-18): 36.6 turn reversals per minute for the worst robot,
 // against at most 12.
 TEST(ThreeCorridors, DISABLED_TurnsSmoothly) { EXPECT_TRUE(holds("three_corridors", "smooth_motion")); }

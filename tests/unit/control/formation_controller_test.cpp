@@ -945,5 +945,31 @@ TEST(FormationController, SameInputsGiveBitIdenticalCommands) {
   }
 }
 
+// The force is taken in the frame the robot will have when the command acts: the base,
+// still answering the previous command, turns on through the actuators' lag meanwhile. A
+// leader turning at 1 rad/s with a fresh motion generator (previous command: rest) slows
+// its turn at the acceleration limit alpha in 10 ms steps over the 0.15 s lag (the lag
+// alone would slow it faster): 1 - 0.01 alpha k rad/s in step k = 1..15, so it turns
+// 0.15 - 1e-4 alpha 120 rad (0.126 rad) before this command acts.
+TEST(FormationController, TheForceIsTakenInTheFrameTheCommandActsIn) {
+  const FormationConfig config = triangle_config();
+  ASSERT_EQ(config.robot.actuator_time_constant_s, 0.15);
+  ASSERT_EQ(config.robot.command_latency_s, 0.0);
+  auto team = team_at_rest(config, Pose2{{1.0, 2.0}, 0.3}, 1.0);
+  team[0]->angular_velocity_radps = 1.0;
+  FormationController controller(config, 0);
+  ControlInput input = input_for(0, team, nullptr, 1.0);
+  input.attraction.force_world_N = Eigen::Vector2d(10.0, 0.0);
+  ControlOutput out;
+  controller.step(input, &out);
+  ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone);
+  const double turn_rad = 0.15 - 1e-4 * config.robot.limits.max_angular_accel_radps2 * 120.0;
+  const Pose2 T_world_acting{team[0]->T_world_robot.translation_m, 0.3 + turn_rad};
+  const Eigen::Vector2d expected_N = T_world_acting.rotate_to_child(out.diagnostics.total_world_N);
+  EXPECT_NEAR(out.diagnostics.total_robot_N.x(), expected_N.x(), 1e-9);
+  EXPECT_NEAR(out.diagnostics.total_robot_N.y(), expected_N.y(), 1e-9);
+  EXPECT_LT(out.diagnostics.total_robot_N.y(), -1.0);  // the force lies right of where it will face
+}
+
 }  // namespace
 }  // namespace formation

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "formation/common/saturation.h"
+#include "formation/robot/base_response.h"
 
 namespace formation {
 namespace {
@@ -24,7 +25,7 @@ FormationController::FormationController(const ControlCycleConfig& config, Robot
       robot_count_(config.formation.robot_count()),
       control_period_s_(config.controller.control_period_s),
       max_total_force_N_(config.controller.max_total_force_N),
-      robot_limits_(config.robot.limits),
+      robot_(config.robot),
       inputs_(config.formation, self, config.controller.inputs),
       structure_(config.formation, config.gains, config.controller.link_detour, self, config.robot.footprint),
       environment_(config.scan, config.environment),
@@ -41,8 +42,16 @@ double FormationController::advance_clock(double now_s) {
   return dt_s;
 }
 
+Pose2 FormationController::T_world_acting(const ControlInput& input) const {
+  const double acting_after_s = robot_.command_latency_s + robot_.actuator_time_constant_s;
+  const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
+  const double turn_rad = pose_after(robot_, velocity, motion_.state(), acting_after_s).heading_rad;
+  const Pose2& T_world_robot = input.own.T_world_robot;
+  return Pose2{T_world_robot.translation_m, T_world_robot.heading_rad + turn_rad};
+}
+
 MemoryFrame::Update FormationController::update_memory_frame(const ControlInput& input) {
-  const MemoryFrame::Update frame = memory_frame_.update(input, robot_limits_);
+  const MemoryFrame::Update frame = memory_frame_.update(input, robot_.limits);
   if (frame.forget) {
     governor_.forget();
     environment_.forget();
@@ -100,7 +109,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   const SaturatedVector total = saturate_norm(total_world_N, max_total_force_N_);
   diag.total_world_N = total.value;
   diag.total_saturated = total.saturated;
-  diag.total_robot_N = T_world_robot.rotate_to_child(total.value);
+  diag.total_robot_N = T_world_acting(input).rotate_to_child(total.value);
 
   const double hold_s = command_hold_.hold_s();
   const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, hold_s, &diag);

@@ -47,6 +47,11 @@ class FormationController {
   // The robot's pose in the memory's frame this cycle; on a change or jump of the frame,
   // every stage forgets what it remembers in it.
   MemoryFrame::Update update_memory_frame(const ControlInput& input);
+  // The pose (world) the robot will have when this cycle's command acts, after its latency
+  // and the actuators' lag, its base answering the previous command meanwhile
+  // (pose_after): the total force is turned into this frame, since the robot turns on
+  // while the command is on its way.
+  Pose2 T_world_acting(const ControlInput& input) const;
   void brake(SafeStopReason reason, ControlOutput* out);
 
   RobotIndex self_;
@@ -54,7 +59,7 @@ class FormationController {
   std::size_t robot_count_;
   double control_period_s_;
   double max_total_force_N_;
-  MotionLimits robot_limits_;
+  RobotModel robot_;
   InputCheck inputs_;
   StructureStage structure_;
   EnvironmentStage environment_;
