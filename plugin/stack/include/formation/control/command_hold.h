@@ -13,11 +13,15 @@ namespace formation {
 /// for this long; with the nominal period alone, a missed cycle kept a command on twice as
 /// long as its braking distance allowed. Intervals up to 1.5 periods count as the period
 /// (a cycle's ordinary spread); those beyond count as they are, up to kMaxPeriods periods,
-/// and are remembered for kWindow cycles.
+/// and are remembered for kWindow cycles. Late cycles come in runs, and the longest run
+/// of the window is not the longest to come: with a fraction q of the window's intervals
+/// late, j cycles missed in a row are taken to come with probability q^j, and the hold
+/// lasts at least the j + 1 periods whose q^j is at most kExceedance.
 class CommandHold {
  public:
   static constexpr std::size_t kWindow = 100;
   static constexpr double kMaxPeriods = 5.0;
+  static constexpr double kExceedance = 1e-4;
 
   explicit CommandHold(double control_period_s) : period_s_(control_period_s) {}
 
