@@ -110,6 +110,8 @@ TEST_F(DiagnosticsFile, HoldsEveryCycleOfEveryRobotWithWhatItsControllerUsed) {
       }
       bounded += record[key].is_null() ? 0 : 1;
     }
+    ASSERT_TRUE(record.contains("sweep_limited"));
+    EXPECT_TRUE(record["sweep_limited"] == 0 || record["sweep_limited"] == 1);
     with_returns += returns.empty() ? 0 : 1;
     with_segments += record["segments_robot_m"].empty() ? 0 : 1;
   }
