@@ -2,6 +2,7 @@
 #include "formation/control/held_scan.h"
 
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -117,6 +118,31 @@ TEST(HeldScan, AScanWithoutAFiniteStampIsNeverTakenForAHeldOne) {
   const LaserScan scan = one_return_ahead(std::nan(""), 1.0);
   held.place(scan, Pose2{}, 1.0);
   EXPECT_EQ(&held.place(scan, Pose2{{0.5, 0.0}, 0.0}, 1.5), &scan);
+}
+
+// A turn on the spot that reverses between two cycles: heading 0 at both, at +1 rad/s at the
+// first and -1 rad/s at the second, 0.6 s later. Halfway, the cubic with those rates has the
+// robot 0.6 (h10 * 1 + h11 * -1) = 0.6 (1/8 + 1/8) = 0.15 rad to the left, where a straight blend
+// of the two headings says 0: a scan taken then, straight ahead 1.16 m from the centre, is
+// placed 0.15 rad to the left of ahead now. Driving straight at a steady speed, the cubic is
+// the straight blend.
+TEST(HeldScan, ALateScanIsPlacedOnTheCubicOfTheReportedRates) {
+  const auto placed_ahead = [](const std::optional<VelocityCommand>& first, const std::optional<VelocityCommand>& then,
+                               const Pose2& T_then) {
+    HeldScan held;
+    held.place(one_return_ahead(1.0, 1.0), Pose2{}, 1.0, first);
+    return the_return(held.place(one_return_ahead(1.3, 1.0), T_then, 1.6, then));
+  };
+  const Eigen::Vector2d turned = placed_ahead(VelocityCommand{0.0, 1.0}, VelocityCommand{0.0, -1.0}, Pose2{});
+  EXPECT_NEAR(turned.x(), 1.16 * std::cos(0.15), 1e-12);
+  EXPECT_NEAR(turned.y(), 1.16 * std::sin(0.15), 1e-12);
+  const Eigen::Vector2d blended = placed_ahead(std::nullopt, std::nullopt, Pose2{});
+  EXPECT_NEAR(blended.x(), 1.16, 1e-12);
+  EXPECT_NEAR(blended.y(), 0.0, 1e-12);
+  // 0.5 m/s for 0.6 s: the scan of 0.3 s ago was taken 0.15 m back.
+  const Eigen::Vector2d driven = placed_ahead(VelocityCommand{0.5, 0.0}, VelocityCommand{0.5, 0.0}, Pose2{{0.3, 0.0}, 0.0});
+  EXPECT_NEAR(driven.x(), 1.01, 1e-12);
+  EXPECT_NEAR(driven.y(), 0.0, 1e-12);
 }
 
 }  // namespace

@@ -6,8 +6,8 @@ EnvironmentStage::EnvironmentStage(const ScanPipelineOptions& scan, const Enviro
     : pipeline_(scan), options_(environment) {}
 
 const LaserScan& EnvironmentStage::perceive(const LaserScan& scan, const MemoryFrame::Update& frame,
-                                            ProcessedScan* out) {
-  const LaserScan& placed = held_scan_.place(scan, frame.T_memory_robot, frame.stamp_s);
+                                            const VelocityCommand& velocity, ProcessedScan* out) {
+  const LaserScan& placed = held_scan_.place(scan, frame.T_memory_robot, frame.stamp_s, velocity);
   pipeline_.process(placed, out);
   return placed;
 }

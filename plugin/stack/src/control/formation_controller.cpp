@@ -80,7 +80,8 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   MemoryFrame::Update frame;
   if (!is_leader() || (governor_.braking_limit_on() && input.scan != nullptr)) {
     frame = update_memory_frame(input);
-    scan = &environment_.perceive(*input.scan, frame, &diag.scan);
+    const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
+    scan = &environment_.perceive(*input.scan, frame, velocity, &diag.scan);
   }
   // Giving way and stall relief are decided first: a stalled follower's links detour.
   if (!is_leader()) governor_.assess(input, inputs_, frame, &diag);

@@ -23,8 +23,10 @@ class EnvironmentStage {
   EnvironmentStage(const ScanPipelineOptions& scan, const EnvironmentForceOptions& environment);
 
   /// Processes `scan`, the robot at frame.T_memory_robot (m, rad) in the memory's frame
-  /// at frame.stamp_s, into `out`; returns the scan as placed, valid until the next call.
-  const LaserScan& perceive(const LaserScan& scan, const MemoryFrame::Update& frame, ProcessedScan* out);
+  /// at frame.stamp_s with `velocity` (forward m/s, yaw rad/s), into `out`; returns the scan
+  /// as placed, valid until the next call.
+  const LaserScan& perceive(const LaserScan& scan, const MemoryFrame::Update& frame, const VelocityCommand& velocity,
+                            ProcessedScan* out);
   /// The memory's frame changed or jumped: a held scan is placed afresh.
   void forget() { held_scan_.forget(); }
 

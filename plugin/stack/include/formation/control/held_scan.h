@@ -1,9 +1,11 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "formation/common/laser_scan.h"
 #include "formation/common/pose2.h"
+#include "formation/common/velocity_command.h"
 
 namespace formation {
 
@@ -29,7 +31,12 @@ class HeldScan {
   /// The scan to use this cycle, the robot at `T_frame_robot` in the fixed frame (m, rad)
   /// as measured at `pose_stamp_s` (the clock of the scans' stamps) [s]. The reference
   /// stays valid until the next call.
-  const LaserScan& place(const LaserScan& scan, const Pose2& T_frame_robot, double pose_stamp_s);
+  /// `velocity`, when given, is the robot's forward speed [m/s] and yaw rate [rad/s] at
+  /// that stamp: between two poses that both have one, the pose at a stamp follows the
+  /// cubic whose ends have those rates (a turn that reverses between two cycles is not a
+  /// straight blend of their headings); otherwise the blend is linear.
+  const LaserScan& place(const LaserScan& scan, const Pose2& T_frame_robot, double pose_stamp_s,
+                         const std::optional<VelocityCommand>& velocity = std::nullopt);
 
   /// Forgets the kept poses: the fixed frame changed or jumped (an odometry reset, a
   /// relocalisation). The next scan given, even a held one, is placed from the pose of
@@ -45,9 +52,12 @@ class HeldScan {
   struct StampedPose {
     double stamp_s;
     Pose2 T_frame_robot;
+    std::optional<VelocityCommand> velocity;
   };
   // The robot's pose at `stamp_s` from the kept poses (the newest is this cycle's).
   Pose2 pose_at(double stamp_s) const;
+  // The pose a fraction `f` of the way from `a` to `b`, both with velocities.
+  static Pose2 hermite(const StampedPose& a, const StampedPose& b, double f);
 
   std::vector<StampedPose> track_;  // oldest first, stamps increasing
   bool has_scan_pose_ = false;
