@@ -172,6 +172,14 @@ SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& input
       caps.max_forward_mps = speed_within(diag->free_distance_ahead_m);
     }
   }
+  keep_sweep_clear(input, motion, force_robot_N, dt_s, hold_s, &caps, diag);
+  return caps;
+}
+
+void BrakingLimit::keep_sweep_clear(const ControlInput& input, const MotionGenerator& motion,
+                                    const Eigen::Vector2d& force_robot_N, double dt_s, double hold_s, SpeedCaps* caps,
+                                    ControlDiagnostics* diag) const {
+  const std::vector<Eigen::Vector2d>& points = obstacles_.points_robot_m;
   // The base answers late and behind its lag, still turning as it did: the forward cap,
   // then the turn's, come down until the way to rest under the whole command stays clear.
   const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
@@ -181,7 +189,7 @@ SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& input
   };
   // The largest cap in [0, from] whose command's way is clear (0 when none is).
   const auto largest_clear = [&](double SpeedCaps::*cap, double from) {
-    SpeedCaps trial = caps;
+    SpeedCaps trial = *caps;
     trial.*cap = 0.0;
     if (!swept_clear(trial)) return 0.0;
     double clear = 0.0, blocked = from;
@@ -191,16 +199,15 @@ SpeedCaps BrakingLimit::limit(const ControlInput& input, const InputCheck& input
     }
     return clear;
   };
-  const VelocityCommand planned = motion.preview(force_robot_N, dt_s, caps).command;
-  if ((planned.linear_mps != 0.0 || planned.angular_radps != 0.0) && !swept_clear(caps)) {
+  const VelocityCommand planned = motion.preview(force_robot_N, dt_s, *caps).command;
+  if ((planned.linear_mps != 0.0 || planned.angular_radps != 0.0) && !swept_clear(*caps)) {
     diag->sweep_limited = true;
-    if (planned.linear_mps > 0.0) caps.max_forward_mps = largest_clear(&SpeedCaps::max_forward_mps, planned.linear_mps);
-    if (!swept_clear(caps)) {
+    if (planned.linear_mps > 0.0) caps->max_forward_mps = largest_clear(&SpeedCaps::max_forward_mps, planned.linear_mps);
+    if (!swept_clear(*caps)) {
       double SpeedCaps::*turn = planned.angular_radps > 0.0 ? &SpeedCaps::max_left_radps : &SpeedCaps::max_right_radps;
-      caps.*turn = largest_clear(turn, std::abs(planned.angular_radps));
+      caps->*turn = largest_clear(turn, std::abs(planned.angular_radps));
     }
   }
-  return caps;
 }
 
 double BrakingLimit::free_distance_back_m(double reach_m) {

@@ -107,6 +107,10 @@ class BrakingLimit {
   };
   void gather(const ControlInput& input, const InputCheck& inputs, const LaserScan& placed_scan,
               const MemoryFrame::Update& frame, double hold_s, ControlDiagnostics* diag);
+  // Lowers the forward cap, then the turn's, until the command's stopping sweep from the
+  // robot's reported velocity is clear of this cycle's points (StoppingSweep).
+  void keep_sweep_clear(const ControlInput& input, const MotionGenerator& motion, const Eigen::Vector2d& force_robot_N,
+                        double dt_s, double hold_s, SpeedCaps* caps, ControlDiagnostics* diag) const;
 
   BrakingLimitOptions options_;
   RobotModel robot_;
