@@ -34,6 +34,19 @@ TEST(StoppingSweep, AStraightStopTakesTheLatencyTheHoldTheBrakingAndTheLag) {
                                          0.3, kMargin_m));
 }
 
+// The command may take over at once, not only after the whole latency, and is replaced only
+// the latency after its hold: a base going at a steady 0.5 m/s whose previous command was a
+// stop, sent 0.5 m/s with 0.2 s of latency and a 0.3 s hold, may keep 0.5 m/s for 0.5 s,
+// then stop: 0.5 * 0.5 + 0.25 + 0.075 = 0.575 m (the straight stop above, L + T = 0.5 s).
+TEST(StoppingSweep, TheCommandMayTakeOverAtOnceAndGoOnForTheLatencyAfterItsHold) {
+  const RobotModel robot;
+  const StoppingSweep sweep(robot);
+  const double front_m = 0.5 * robot.footprint.length_m;
+  const VelocityCommand steady{0.5, 0.0}, rest{0.0, 0.0};
+  EXPECT_TRUE(sweep.clear(wall_across(front_m + 0.575 + kMargin_m + 0.01), steady, rest, steady, 0.2, 0.3, kMargin_m));
+  EXPECT_FALSE(sweep.clear(wall_across(front_m + 0.575 + kMargin_m - 0.01), steady, rest, steady, 0.2, 0.3, kMargin_m));
+}
+
 // A wall ahead and to the left: a robot that drives straight from rest passes it, but one
 // whose base is still turning left at 1.5 rad/s (the lag and the acceleration limit keep the
 // turn up for 0.75 s) carries its drive into it.

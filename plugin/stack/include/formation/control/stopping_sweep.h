@@ -10,9 +10,10 @@
 namespace formation {
 
 /// The way the robot's footprint sweeps until it is at rest, when its base is sent one
-/// command now: the base answers the previous command for the command's latency, this
-/// command for its hold, then a stop at the acceleration limits, each through the
-/// actuators' lag from the velocity the robot has now (follow_command). The braking
+/// command now: the base answers the previous command until this one takes over, at once
+/// or after the command's whole latency, then this command until the latency after its
+/// hold, then a stop at the acceleration limits, each through the actuators' lag from the
+/// velocity the robot has now (follow_command). The braking
 /// limit's arcs take a command's curvature as given at once; the base's lag carries a turn
 /// on the spot into the drive after it, along a tighter path than any of those arcs.
 class StoppingSweep {
@@ -28,13 +29,18 @@ class StoppingSweep {
   /// clearance it has now, less a millimetre (the way may not come closer), and a point
   /// under the footprint already leaves the answer to the other limits: true.
   /// `velocity` is the base's velocity now, `previous` the command it follows until
-  /// `latency_s` [s] (>= 0) has passed, `command` the one it follows for `hold_s` [s]
-  /// (> 0) after that.
+  /// `command` takes over, at 0 or at `latency_s` [s] (>= 0) (both are checked), and
+  /// `command` the one it follows until `latency_s` + `hold_s` [s] (`hold_s` > 0).
   bool clear(const std::vector<Eigen::Vector2d>& points_robot_m, const VelocityCommand& velocity,
              const VelocityCommand& previous, const VelocityCommand& command, double latency_s, double hold_s,
              double margin_m) const;
 
  private:
+  // One way: `previous` until `takes_over_s`, `command` until `stop_from_s`, then the stop.
+  bool way_clear(const std::vector<Eigen::Vector2d>& points_robot_m, const VelocityCommand& velocity,
+                 const VelocityCommand& previous, const VelocityCommand& command, double takes_over_s,
+                 double stop_from_s, double margin_m) const;
+
   RobotModel robot_;
 };
 
