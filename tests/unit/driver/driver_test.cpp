@@ -298,15 +298,16 @@ TEST(DriverCore, TheMemoryUsesTheOutputDevicesOdometryWhileItIsFresh) {
 }
 
 // A scan that arrives after the odometry has moved on was taken from where the robot was
-// at its stamp: between odometry stamped 0.0 s (heading 0) and 0.3 s (heading 0.5 rad), a
-// scan stamped 0.1 s is placed from heading 1/6 rad, so the corridor's walls (1 m off on
+// at its stamp: between odometry stamped 0.0 s (heading 0) and 0.3 s (heading 0.5 rad),
+// the robot reporting a steady turn of 5/3 rad/s, a scan stamped 0.1 s is placed from
+// heading 1/6 rad, so the corridor's walls (1 m off on
 // either side when it was taken) lie 1 m off along the normal turned by 1/3 rad in the
 // robot's frame now. The cycles run 50 ms after the odometry: its stamps are the ones that
 // count.
 TEST(DriverCore, ALateScanIsPlacedAtTheOdometrysPoseOfItsStamp) {
   DriverCore core(parse_driver_options(block("left")));
   const auto feed_states = [&](double t, double heading_rad) {
-    core.on_own_state(t, {0.0, 0.0, heading_rad}, {});
+    core.on_own_state(t, {0.0, 0.0, heading_rad}, {0.0, 0.0, 0.5 / 0.3});
     core.on_odometry(t, {0.0, 0.0, heading_rad});
     core.on_teammate_state(0, t, {1.2, -0.9, 0.0}, {});
     core.on_teammate_state(2, t, {0.0, -1.8, 0.0}, {});
