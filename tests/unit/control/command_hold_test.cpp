@@ -37,7 +37,7 @@ TEST(CommandHold, ALateCycleHoldsForTheRunOfMissedCyclesItsRateMakesLikely) {
 }
 
 // q = 0.02 to 0.04: q^3 <= 1e-4 < q^2, four periods; from q = 0.05 (q^4 = 6e-6, q^3 > 1e-4)
-// five, the most a hold counts.
+// five; every interval late, the most a hold counts.
 TEST(CommandHold, MoreLateCyclesHoldLongerUpToTheMaximum) {
   CommandHold hold(kPeriod_s);
   const double expected_periods[] = {3.0, 4.0, 4.0, 4.0, 5.0, 5.0, 5.0};

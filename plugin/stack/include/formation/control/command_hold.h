@@ -20,7 +20,7 @@ namespace formation {
 class CommandHold {
  public:
   static constexpr std::size_t kWindow = 100;
-  static constexpr double kMaxPeriods = 5.0;
+  static constexpr double kMaxPeriods = 8.0;
   static constexpr double kExceedance = 1e-4;
 
   explicit CommandHold(double control_period_s) : period_s_(control_period_s) {}
