@@ -65,7 +65,10 @@ double free_distance_ahead_m(const ScanPoints& points, std::initializer_list<dou
 /// in place 3 degrees before a corner meets a point, turning on for a control period and
 /// the actuators' time constant before it brakes. A robot faster than a T does not turn
 /// onto a new arc it could not stop on while the arc it is on is longer: it holds its
-/// curvature. Reasons and measurements: docs/decisions.md, "Braking-distance limit".
+/// curvature. Last, the stopping sweep follows the base from its reported velocity through
+/// the command's latency, hold and stop, behind the actuators' lag, and lowers the forward
+/// cap, then the turn's, until that way keeps 1 cm off every point (StoppingSweep). Reasons
+/// and measurements: docs/decisions.md, "Braking-distance limit", "The stopping sweep".
 class BrakingLimit {
  public:
   /// How far along an arc the limit looks [m], and its step [m]: the free distance errs

@@ -53,8 +53,8 @@ struct ControlDiagnostics {
   /// [rad] (+inf when clear within a quarter turn, or the limit is off).
   double free_turn_left_rad = std::numeric_limits<double>::infinity();
   double free_turn_right_rad = std::numeric_limits<double>::infinity();
-  /// The braking limit lowered the forward cap further, for the way the base still
-  /// takes to rest behind its latency and lag (StoppingSweep).
+  /// The braking limit lowered the forward or the turn cap further, for the way the base
+  /// still takes to rest behind its latency and lag (StoppingSweep).
   bool sweep_limited = false;
   /// Whether the braking limit's memory of returns was kept in the odometry frame this
   /// cycle (the input had a finite odometry pose) rather than the localisation's world
