@@ -182,10 +182,12 @@ void BrakingLimit::keep_sweep_clear(const ControlInput& input, const MotionGener
   const std::vector<Eigen::Vector2d>& points = obstacles_.points_robot_m;
   // The base answers late and behind its lag, still turning as it did: the forward cap,
   // then the turn's, come down until the way to rest under the whole command stays clear.
-  const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
+  const VelocityCommand velocity = input.own.velocity();
+  const auto command_clear = [&](const VelocityCommand& command) {
+    return sweep_.clear(points, velocity, motion.state(), command, robot_.command_latency_s, hold_s, kSweepMargin_m);
+  };
   const auto swept_clear = [&](const SpeedCaps& trial) {
-    return sweep_.clear(points, velocity, motion.state(), motion.preview(force_robot_N, dt_s, trial).command,
-                        robot_.command_latency_s, hold_s, kSweepMargin_m);
+    return command_clear(motion.preview(force_robot_N, dt_s, trial).command);
   };
   // The largest cap in [0, from] whose command's way is clear (0 when none is).
   const auto largest_clear = [&](double SpeedCaps::*cap, double from) {
@@ -200,7 +202,7 @@ void BrakingLimit::keep_sweep_clear(const ControlInput& input, const MotionGener
     return clear;
   };
   const VelocityCommand planned = motion.preview(force_robot_N, dt_s, *caps).command;
-  if ((planned.linear_mps != 0.0 || planned.angular_radps != 0.0) && !swept_clear(*caps)) {
+  if ((planned.linear_mps != 0.0 || planned.angular_radps != 0.0) && !command_clear(planned)) {
     diag->sweep_limited = true;
     if (planned.linear_mps > 0.0) caps->max_forward_mps = largest_clear(&SpeedCaps::max_forward_mps, planned.linear_mps);
     if (!swept_clear(*caps)) {

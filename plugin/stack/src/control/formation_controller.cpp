@@ -44,8 +44,7 @@ double FormationController::advance_clock(double now_s) {
 
 Pose2 FormationController::T_world_acting(const ControlInput& input) const {
   const double acting_after_s = robot_.command_latency_s + robot_.actuator_time_constant_s;
-  const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
-  const double turn_rad = pose_after(robot_, velocity, motion_.state(), acting_after_s).heading_rad;
+  const double turn_rad = pose_after(robot_, input.own.velocity(), motion_.state(), acting_after_s).heading_rad;
   const Pose2& T_world_robot = input.own.T_world_robot;
   return Pose2{T_world_robot.translation_m, T_world_robot.heading_rad + turn_rad};
 }
@@ -80,8 +79,7 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   MemoryFrame::Update frame;
   if (!is_leader() || (governor_.braking_limit_on() && input.scan != nullptr)) {
     frame = update_memory_frame(input);
-    const VelocityCommand velocity{input.own.linear_velocity_mps, input.own.angular_velocity_radps};
-    scan = &environment_.perceive(*input.scan, frame, velocity, &diag.scan);
+    scan = &environment_.perceive(*input.scan, frame, input.own.velocity(), &diag.scan);
   }
   // Giving way and stall relief are decided first: a stalled follower's links detour.
   if (!is_leader()) governor_.assess(input, inputs_, frame, &diag);

@@ -33,20 +33,20 @@ double towards_rest(double value, double decrease) {
 bool StoppingSweep::clear(const std::vector<Eigen::Vector2d>& points_robot_m, const VelocityCommand& velocity,
                           const VelocityCommand& previous, const VelocityCommand& command, double latency_s,
                           double hold_s, double margin_m) const {
+  double now_m = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : points_robot_m) now_m = std::min(now_m, box_distance_m(robot_.footprint, p));
+  if (now_m <= 0.0) return true;
+  const double keep_m = std::min(margin_m, now_m - 1e-3);
   // The command may take over at once or after the whole latency; either way it is
   // replaced no earlier than the latency after the hold.
-  return way_clear(points_robot_m, velocity, previous, command, latency_s, latency_s + hold_s, margin_m) &&
-         (latency_s <= 0.0 || way_clear(points_robot_m, velocity, previous, command, 0.0, latency_s + hold_s, margin_m));
+  return way_clear(points_robot_m, velocity, previous, command, latency_s, latency_s + hold_s, keep_m) &&
+         (latency_s <= 0.0 || way_clear(points_robot_m, velocity, previous, command, 0.0, latency_s + hold_s, keep_m));
 }
 
 bool StoppingSweep::way_clear(const std::vector<Eigen::Vector2d>& points_robot_m, const VelocityCommand& velocity,
                               const VelocityCommand& previous, const VelocityCommand& command, double takes_over_s,
-                              double stop_from_s, double margin_m) const {
+                              double stop_from_s, double keep_m) const {
   const Footprint& footprint = robot_.footprint;
-  double now_m = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& p : points_robot_m) now_m = std::min(now_m, box_distance_m(footprint, p));
-  if (now_m <= 0.0) return true;
-  const double keep_m = std::min(margin_m, now_m - 1e-3);
   const double reach_m = footprint.circumradius_m() + std::max(0.0, keep_m);
   const MotionLimits& limits = robot_.limits;
 

@@ -106,8 +106,7 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
 
   // The scan: without a valid reading there is nothing to avoid obstacles with.
   if (scan_given == nullptr) return stop(AttractionStatus::kNoScan);
-  const LaserScan* scan = &held_scan_.place(*scan_given, T_world_leader, leader.stamp_s,
-                                                VelocityCommand{leader.linear_velocity_mps, leader.angular_velocity_radps});
+  const LaserScan* scan = &held_scan_.place(*scan_given, T_world_leader, leader.stamp_s, leader.velocity());
   const bool scan_is_new = !held_scan_.last_was_held();
   extract_scan_points(*scan, options_.nd.max_range_m, &scan_points_);
   bool any_reading = false;

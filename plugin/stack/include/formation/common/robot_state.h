@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "formation/common/pose2.h"
+#include "formation/common/velocity_command.h"
 
 namespace formation {
 
@@ -29,6 +30,8 @@ struct RobotState {
   /// Velocity of the robot's centre in world [m/s]; a differential drive has no lateral
   /// velocity, so it is the forward speed along the heading.
   Eigen::Vector2d velocity_world_mps() const { return linear_velocity_mps * T_world_robot.x_axis(); }
+  /// The forward speed and yaw rate as a velocity (the base's, for its predicted motion).
+  VelocityCommand velocity() const { return {linear_velocity_mps, angular_velocity_radps}; }
 
   bool is_finite() const {
     return T_world_robot.is_finite() && std::isfinite(linear_velocity_mps) &&

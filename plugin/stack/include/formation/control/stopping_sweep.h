@@ -36,10 +36,11 @@ class StoppingSweep {
              double margin_m) const;
 
  private:
-  // One way: `previous` until `takes_over_s`, `command` until `stop_from_s`, then the stop.
+  // One way: `previous` until `takes_over_s`, `command` until `stop_from_s`, then the stop;
+  // clear when no point comes within `keep_m` [m] of the footprint.
   bool way_clear(const std::vector<Eigen::Vector2d>& points_robot_m, const VelocityCommand& velocity,
                  const VelocityCommand& previous, const VelocityCommand& command, double takes_over_s,
-                 double stop_from_s, double margin_m) const;
+                 double stop_from_s, double keep_m) const;
 
   RobotModel robot_;
 };
