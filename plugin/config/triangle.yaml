@@ -101,13 +101,21 @@ attraction:            # straight-line G_L, where the way is clear
   goal_tolerance_m: 0.25
 
 planner:               # the leader's planner-reactor: E*, D* Lite, ND
-  global_inflation_radius_m: 0.45
+  global_inflation:             # E*: blocked within the footprint's inscribed radius plus
+    lethal_margin_m: 0.05       # this, then a cost 1 + cost_scale exp(-decay (d - lethal))
+    cost_radius_m: 0.8          # out to this
+    cost_scale: 2.0
+    cost_decay_per_m: 6.0
   prior_wall_tolerance_m: 0.1   # returns this close to a known wall are that wall
   global_map_range_m: 4.0       # the global map takes each beam this far
   exact_seed_radius_cells: 6.0
   local_window_cells: 160
   local_resolution_m: 0.05
-  local_inflation_radius_m: 0.30
+  local_inflation:              # D* Lite: blocked as E*, no cost beyond
+    lethal_margin_m: 0.05
+    cost_radius_m: 0.8
+    cost_scale: 0.0
+    cost_decay_per_m: 6.0
   recentre_distance_m: 1.0
   local_goal_margin_m: 0.6
   local_goal_shift_m: 1.0

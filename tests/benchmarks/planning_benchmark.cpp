@@ -65,7 +65,7 @@ void BM_DStarReplanAfterScan(benchmark::State& state) {
   const harness::CorridorWithDoor corridor;
   const harness::SegmentWorld world = corridor.world();
   harness::LaserSpec laser;
-  LocalObstacleMap map(160, 0.05, 0.30);
+  LocalObstacleMap map(160, 0.05, InflationProfile::blocking(0.30));
   DStarLite dstar(map);
   std::vector<CellIndex> flipped, entered;
   const Pose2 a{{8.0, 0.0}, 0.2}, b{{8.05, 0.01}, 0.21};

@@ -13,6 +13,7 @@
 #include "harness/run/run_outputs.h"
 #include "harness/scenario/load_scenario.h"
 #include "harness/verify/collision_world.h"
+#include "two_robot_column.h"
 
 namespace harness {
 namespace {
@@ -133,6 +134,47 @@ TEST(HarnessRun, AGoalBeyondAClosedGapIsDiagnosedInTheMetrics) {
   EXPECT_NE(json.find("\"planner_blockage\""), std::string::npos);
   EXPECT_NE(json.find("\"kind\": \"narrow_gap\""), std::string::npos) << json;
   EXPECT_NE(json.find("the way is closed by a gap"), std::string::npos) << json;
+}
+
+// A cross wall at x = 12 m, two cells thick, on both the world and the leader's map, with
+// one door of `door_m` centred at y = `door_centre_y_m`.
+void wall_with_a_door(Scenario* scenario, double door_m, double door_centre_y_m) {
+  for (formation::OccupancyMap* map : {&scenario->world_map, &scenario->leader_map}) {
+    const formation::GridGeometry& g = map->geometry;
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) {
+        const Eigen::Vector2d p = g.centre_of({x, y});
+        if (p.x() > 12.0 && p.x() < 12.0 + 2.0 * g.resolution_m && std::abs(p.y() - door_centre_y_m) > 0.5 * door_m) {
+          map->cells[g.linear({x, y})] = formation::CellOccupancy::kOccupied;
+        }
+      }
+    }
+  }
+}
+
+// The leader plans through any gap its footprint fits through with the planner's margin
+// (a Pioneer 0.50 m wide, a 0.9 m door), and the column passes it without a contact.
+TEST(HarnessRun, AColumnPassesANineDecimetreDoor) {
+  Scenario scenario = load_scenario(kDefault);
+  wall_with_a_door(&scenario, 0.9, 0.3);
+  scenario.formation = formation::testing::two_robot_column();
+  const RunResult r = run_scenario(scenario);
+  ASSERT_TRUE(r.verified);
+  EXPECT_TRUE(r.collision_free) << r.collision_description;
+  EXPECT_TRUE(r.goal_reached) << formation::to_string(r.leader_status);
+  EXPECT_FALSE(r.leader_blockage);
+}
+
+// A gap narrower than the footprint stays closed to the planner.
+TEST(HarnessRun, AGapNarrowerThanTheFootprintStaysClosed) {
+  Scenario scenario = load_scenario(kDefault);
+  wall_with_a_door(&scenario, 0.45, 0.3);
+  ASSERT_LT(0.45, scenario.formation.robot.footprint.width_m);
+  const RunResult r = run_scenario(scenario);
+  EXPECT_EQ(r.leader_status, formation::AttractionStatus::kGoalUnreachable);
+  ASSERT_TRUE(r.leader_blockage);
+  EXPECT_TRUE(r.leader_blockage->blocks_plan);
+  EXPECT_TRUE(r.collision_free) << r.collision_description;
 }
 
 TEST(HarnessRun, ARunThatReachesItsGoalHasNoBlockage) {

@@ -11,6 +11,7 @@
 #include "harness/sim/kinematic_formation_run.h"
 #include "formation/robot/robot_model.h"
 #include "harness/sim/pioneer_3at.h"
+#include "two_robot_column.h"
 
 namespace formation {
 namespace {
@@ -30,7 +31,7 @@ Outcome drive_through_the_door(const FormationConfig& config, bool prior_map) {
   harness::LaserSpec laser;
   laser.T_robot_sensor.translation_m = {harness::kPioneer3atLaserForward_m, 0.0};
   harness::KinematicFormationRun run(config, world, laser, Pose2{}, {20.0, 0.0},
-                                     std::make_unique<PlannerReactor>(map, config.planner));
+                                     std::make_unique<PlannerReactor>(map, config.planner, config.robot.footprint));
   Outcome outcome;
   while (run.now_s() < 150.0) {
     run.step();
@@ -45,24 +46,14 @@ Outcome drive_through_the_door(const FormationConfig& config, bool prior_map) {
   return outcome;
 }
 
-FormationConfig column() {
-  return parse_formation_config(R"(
-formation:
-  robots: [leader, follower]
-  leader: leader
-  shape: {leader: [0, 0], follower: [-1.2, 0]}
-  links: [{robots: [leader, follower]}]
-)", "column.yaml");
-}
-
 TEST(LeaderNavigation, LeaderWithAFollowerFindsTheDoorOnAKnownMap) {
-  const Outcome o = drive_through_the_door(column(), true);
+  const Outcome o = drive_through_the_door(testing::two_robot_column(), true);
   EXPECT_EQ(o.status, AttractionStatus::kGoalReached) << to_string(o.status) << " at " << o.time_s << " s";
   EXPECT_GT(o.min_clearance_m, formation::RobotModel{}.footprint.circumradius_m());
 }
 
 TEST(LeaderNavigation, LeaderWithAFollowerFindsTheDoorOnAnUnknownMap) {
-  const Outcome o = drive_through_the_door(column(), false);
+  const Outcome o = drive_through_the_door(testing::two_robot_column(), false);
   EXPECT_EQ(o.status, AttractionStatus::kGoalReached) << to_string(o.status) << " at " << o.time_s << " s";
   EXPECT_GT(o.min_clearance_m, formation::RobotModel{}.footprint.circumradius_m());
 }

@@ -82,7 +82,8 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
   // The leader's G_L: the planner-reactor on its prior map, or the straight line.
   std::unique_ptr<formation::LeaderAttraction> attraction;
   if (scenario.leader_planner == LeaderPlanner::kPlannerReactor) {
-    attraction = std::make_unique<formation::PlannerReactor>(scenario.leader_map.to_occupancy_grid(), config.planner);
+    attraction = std::make_unique<formation::PlannerReactor>(scenario.leader_map.to_occupancy_grid(), config.planner,
+                                                             config.robot.footprint);
   } else {
     attraction = std::make_unique<formation::StraightLineAttraction>(config.attraction);
   }

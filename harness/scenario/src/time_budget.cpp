@@ -14,13 +14,14 @@ constexpr double kFloor_s = 60.0;
 }  // namespace
 
 TimeBudget time_budget(const formation::OccupancyMap& leader_map, const formation::PlannerReactorOptions& planner,
-                       const Eigen::Vector2d& start_world_m, const Eigen::Vector2d& goal_world_m) {
+                       const formation::Footprint& footprint, const Eigen::Vector2d& start_world_m,
+                       const Eigen::Vector2d& goal_world_m) {
   // The leader's global level as PlannerReactor builds it, before any scan.
   const formation::OccupancyGrid grid = leader_map.to_occupancy_grid();
-  const formation::GlobalObstacleMap global_map(grid, planner.global_inflation_radius_m, planner.prior_wall_tolerance_m,
-                                                planner.global_map_range_m);
+  const formation::GlobalObstacleMap global_map(grid, planner.global_inflation.profile(footprint),
+                                                planner.prior_wall_tolerance_m, planner.global_map_range_m);
   formation::EStarPlanner estar(grid.geometry(), planner.estar);
-  for (const formation::CellIndex& c : global_map.blocked_cells()) estar.set_blocked(c, true);
+  for (const formation::CellIndex& c : global_map.costed_cells()) estar.set_cost(c, global_map.cost(c));
   TimeBudget budget;
   budget.duration_s = kFloor_s;
   const formation::CellIndex goal_cell = global_map.geometry().cell_of(goal_world_m);

@@ -166,6 +166,22 @@ TEST(LoadFormationConfig, PlannerOptionsAreRead) {
   EXPECT_EQ(config.planner.max_force_N, PlannerReactorOptions{}.max_force_N);
 }
 
+TEST(LoadFormationConfig, TheInflationProfilesAreRead) {
+  const FormationConfig config = parse_formation_config(
+      with("planner:\n  global_inflation: {lethal_margin_m: 0.1, cost_radius_m: 1.0, cost_scale: 3, cost_decay_per_m: 4}\n"
+           "  local_inflation: {cost_scale: 1.5}\n"),
+      "team.yaml");
+  const PlannerInflationOptions& global = config.planner.global_inflation;
+  EXPECT_EQ(global.lethal_margin_m, 0.1);
+  EXPECT_EQ(global.cost_radius_m, 1.0);
+  EXPECT_EQ(global.cost_scale, 3.0);
+  EXPECT_EQ(global.cost_decay_per_m, 4.0);
+  EXPECT_EQ(config.planner.local_inflation.cost_scale, 1.5);
+  EXPECT_EQ(config.planner.local_inflation.lethal_margin_m, PlannerReactorOptions{}.local_inflation.lethal_margin_m);
+  expect_rejected(with("planner: {global_inflation: {cost_scale: -1}}\n"), {"planner.global_inflation.cost_scale", "-1"});
+  expect_rejected(with("planner: {local_inflation: {radius_m: 0.3}}\n"), {"planner.local_inflation.radius_m", "unknown key"});
+}
+
 TEST(LoadFormationConfigRejects, BadPlannerOptions) {
   expect_rejected(with("planner: {turn_gain: 1.5}\n"), {"planner.turn_gain", "[0, 1]", "1.5"});
   expect_rejected(with("planner: {local_window_cells: 8}\n"), {"planner.local_window_cells", ">= 16", "8"});
@@ -362,6 +378,8 @@ TEST(LoadFormationConfigRejects, KeysOfTheEarlierFormatNameTheirNewPlace) {
                   {"controller.give_way_side_m", "controller.governor.give_way.side_m"});
   expect_rejected(with("controller: {footprint_length_m: 0.6}\n"), {"controller.footprint_length_m", "robot.footprint.length_m"});
   expect_rejected(with("controller: {scan_timeout_s: 0.2}\n"), {"controller.inputs.scan_timeout_s"});
+  expect_rejected(with("planner: {global_inflation_radius_m: 0.45}\n"),
+                  {"planner.global_inflation_radius_m", "planner.global_inflation.lethal_margin_m"});
 }
 
 }  // namespace

@@ -217,7 +217,7 @@ TEST(RobotCycle, TheLeaderAloneTakesAnAttractionSource) {
 TEST(RobotCycle, ALeadersStaleScanIsWithheldFromItsPlanner) {
   const FormationConfig config = triangle();
   auto planner = std::make_unique<PlannerReactor>(
-      testing::free_map(40, 20, 0.5, {-5.0, -5.0}).to_occupancy_grid(), config.planner);
+      testing::free_map(40, 20, 0.5, {-5.0, -5.0}).to_occupancy_grid(), config.planner, config.robot.footprint);
   RobotCycle leader(config, 0, std::move(planner));
   leader.attraction()->set_goal({8.0, 0.0});
   auto team = team_at_rest(config, Pose2{{2.0, 0.0}, 0.0}, 10.0);

@@ -39,9 +39,9 @@ OccupancyGrid two_rooms(int door_cells, int offset_cells = 0) {
 
 bool estar_finds_a_path(const OccupancyGrid& map, double radius_m, const Eigen::Vector2d& start,
                         const Eigen::Vector2d& goal) {
-  GlobalObstacleMap global(map, radius_m);
+  GlobalObstacleMap global(map, InflationProfile::blocking(radius_m));
   EStarPlanner estar(map.geometry(), EStarOptions{});
-  for (const CellIndex& c : global.blocked_cells()) estar.set_blocked(c, true);
+  for (const CellIndex& c : global.costed_cells()) estar.set_cost(c, global.cost(c));
   estar.set_goal(goal);
   estar.repair_until(start);
   return !estar.extract_path(start).empty();
@@ -49,7 +49,7 @@ bool estar_finds_a_path(const OccupancyGrid& map, double radius_m, const Eigen::
 
 PlanBlockage diagnose(const OccupancyGrid& map, double radius_m, const Eigen::Vector2d& start,
                       const Eigen::Vector2d& goal) {
-  return find_plan_blockage(map.geometry(), GlobalObstacleMap(map, radius_m).obstacle_mask(), start, goal, radius_m);
+  return find_plan_blockage(map.geometry(), GlobalObstacleMap(map, InflationProfile::blocking(radius_m)).obstacle_mask(), start, goal, radius_m);
 }
 
 TEST(PlanBlockage, ADoorNarrowerThanTheInflationClosesTheWayAndIsNamed) {
@@ -102,7 +102,7 @@ TEST(PlanBlockage, AgreesWithEStarOnRandomMaps) {
         if (map.geometry().contains(c)) map.set_occupied(c, false);
       }
     }
-    GlobalObstacleMap global(map, r);
+    GlobalObstacleMap global(map, InflationProfile::blocking(r));
     std::vector<CellIndex> free;
     for (int y = 0; y < 60; ++y) {
       for (int x = 0; x < 60; ++x) {
@@ -136,14 +136,15 @@ TEST(PlanBlockage, AGoalWalledOffIsReportedWithItsRegion) {
 }
 
 TEST(PlanBlockage, ThePlannerReactorDiagnosesItsOwnMap) {
-  const OccupancyGrid map = two_rooms(12);  // 0.6 m: closed to a 0.45 m inflation
+  const OccupancyGrid map = two_rooms(12);  // 0.6 m: closed to a 0.30 m lethal radius
   PlannerReactorOptions options;
-  PlannerReactor planner(map, options);
+  const Footprint footprint = RobotModel{}.footprint;
+  PlannerReactor planner(map, options, footprint);
   planner.set_goal({12.0, 3.0});
   const std::optional<PlanBlockage> b = planner.diagnose_blockage({4.0, 3.0});
   ASSERT_TRUE(b);
   EXPECT_TRUE(b->blocks_plan);
-  EXPECT_NEAR(b->inflation_radius_m, options.global_inflation_radius_m, 1e-12);
+  EXPECT_NEAR(b->inflation_radius_m, options.global_inflation.profile(footprint).lethal_radius_m, 1e-12);
   EXPECT_NEAR(b->where_world_m.x(), 8.1, 0.1);
   EXPECT_NEAR(b->gap_width_m, 0.6, 0.05 + 1e-9);
   EXPECT_NE(describe(*b).find("the way is closed by a gap about"), std::string::npos) << describe(*b);

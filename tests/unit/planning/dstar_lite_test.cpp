@@ -61,7 +61,7 @@ void expect_same_cost(double dstar, double reference, const std::string& where) 
 }
 
 struct Fixture {
-  LocalObstacleMap map{160, 0.05, 0.0};
+  LocalObstacleMap map{160, 0.05, InflationProfile::blocking(0.0)};
   DStarLite dstar{map};
   std::vector<CellIndex> flipped, entered;
 };
@@ -141,7 +141,7 @@ TEST(DStarLite, MovingTheWindowKeepsPlansEqualToAStar) {
 }
 
 TEST(LocalObstacleMap, MovingTheWindowKeepsEveryCellWhereItIsInTheWorld) {
-  LocalObstacleMap map(40, 0.05, 0.0);  // starts with its min cell at (0, 0)
+  LocalObstacleMap map(40, 0.05, InflationProfile::blocking(0.0));  // starts with its min cell at (0, 0)
   std::vector<CellIndex> flipped, entered;
   const std::vector<CellIndex> obstacles{{3, 4}, {20, 20}, {39, 0}, {25, 33}};
   for (const CellIndex& c : obstacles) map.set_occupied(c, true, &flipped);
@@ -161,7 +161,7 @@ TEST(LocalObstacleMap, MovingTheWindowKeepsEveryCellWhereItIsInTheWorld) {
 }
 
 TEST(LocalObstacleMap, InflationBlocksADiskAndMovesWithTheWindow) {
-  LocalObstacleMap map(60, 0.05, 0.15);  // 3 cells
+  LocalObstacleMap map(60, 0.05, InflationProfile::blocking(0.15));  // 3 cells
   std::vector<CellIndex> flipped, entered;
   map.move_to({0, 0}, &flipped, &entered);
   flipped.clear();
@@ -180,7 +180,7 @@ TEST(LocalObstacleMap, InflationBlocksADiskAndMovesWithTheWindow) {
 }
 
 TEST(LocalObstacleMap, ScanMarksReturnsAndClearsTheCellsItsBeamsCross) {
-  LocalObstacleMap map(160, 0.05, 0.0);
+  LocalObstacleMap map(160, 0.05, InflationProfile::blocking(0.0));
   std::vector<CellIndex> flipped, entered;
   map.move_to(map.window().min_cell_centred_on({0.0, 0.0}), &flipped, &entered);
   map.set_occupied(map.window().cell_of({1.0, 0.0}), true, &flipped);  // an obstacle that left

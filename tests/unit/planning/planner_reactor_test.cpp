@@ -29,7 +29,7 @@ RobotState at(double x, double y, double heading = 0.0) {
 
 TEST(PlannerReactor, GoalOutsideTheMapStops) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({500.0, 0.0});
   const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
   const Attraction a = planner.compute(at(0, 0), &scan, 0.0);
@@ -42,7 +42,7 @@ TEST(PlannerReactor, GoalOutsideTheMapStops) {
 
 TEST(PlannerReactor, GoalInsideAnObstacleStops) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({10.1, -1.0});  // inside the cross wall
   const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
   EXPECT_EQ(planner.compute(at(0, 0), &scan, 0.0).status, AttractionStatus::kGoalInObstacle);
@@ -53,7 +53,7 @@ TEST(PlannerReactor, UnreachableGoalStops) {
   s.corridor.door_low_y_m = s.corridor.door_high_y_m = 0.5;  // no door at all
   s.world = s.corridor.world();
   s.prior = s.world.rasterise(s.corridor.grid(0.5));
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
   const Attraction a = planner.compute(at(0, 0), &scan, 0.0);
@@ -63,7 +63,7 @@ TEST(PlannerReactor, UnreachableGoalStops) {
 
 TEST(PlannerReactor, MissingEmptyOrAllNanScansStop) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   EXPECT_EQ(planner.compute(at(0, 0), nullptr, 0.0).status, AttractionStatus::kNoScan);
   LaserScan empty = s.world.scan(Pose2{}, s.laser, 0.0);
@@ -79,7 +79,7 @@ TEST(PlannerReactor, MissingEmptyOrAllNanScansStop) {
 
 TEST(PlannerReactor, DrivesTowardsTheDoorAndReportsItsPlans) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   const LaserScan scan = s.world.scan(Pose2{{8.0, 0.0}, 0.0}, s.laser, 0.0);
   const Attraction a = planner.compute(at(8.0, 0.0), &scan, 0.0);
@@ -102,7 +102,7 @@ TEST(PlannerReactor, DrivesTowardsTheDoorAndReportsItsPlans) {
 
 TEST(PlannerReactor, ObstacleAcrossThePathCausesAReplan) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   // Beyond the door the path runs along y = 0 or so; a box appears across it at x = 14.
   std::vector<harness::Wall> walls = s.world.walls();
@@ -130,7 +130,7 @@ TEST(PlannerReactor, ObstacleAcrossThePathCausesAReplan) {
 // the return 2 m ahead of the leader, in free space, would block its cell from the second.)
 TEST(PlannerReactor, AHeldScanCountsOnceInTheMap) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   LaserScan one_reading;  // one beam, straight ahead, a return at 2 m
   one_reading.ranges_m = {2.0};
@@ -151,7 +151,7 @@ TEST(PlannerReactor, NoProgressForTheStuckTimeStops) {
   Scene s;
   PlannerReactorOptions options;
   options.stuck_time_s = 2.0;
-  PlannerReactor planner(s.prior, options);
+  PlannerReactor planner(s.prior, options, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   const LaserScan scan = s.world.scan(Pose2{}, s.laser, 0.0);
   AttractionStatus last = AttractionStatus::kNoGoal;
@@ -161,7 +161,7 @@ TEST(PlannerReactor, NoProgressForTheStuckTimeStops) {
 
 TEST(PlannerReactor, GoalReachedWithinTheTolerance) {
   Scene s;
-  PlannerReactor planner(s.prior, PlannerReactorOptions{});
+  PlannerReactor planner(s.prior, PlannerReactorOptions{}, RobotModel{}.footprint);
   planner.set_goal({20.0, 0.0});
   const LaserScan scan = s.world.scan(Pose2{{19.8, 0.1}, 0.0}, s.laser, 0.0);
   const Attraction a = planner.compute(at(19.8, 0.1), &scan, 0.0);
@@ -221,7 +221,7 @@ std::size_t obstacles_after_returns(double gap_m, double tolerance_m) {
     prior.set_occupied({40, y}, true);
     prior.set_occupied({41, y}, true);
   }
-  GlobalObstacleMap map(prior, 0.0, tolerance_m);
+  GlobalObstacleMap map(prior, InflationProfile::blocking(0.0), tolerance_m);
   std::vector<CellIndex> flipped;
   for (int k = 0; k < 3; ++k) map.integrate(beam_ahead(1.0 - gap_m), Pose2{}, &flipped);
   return flipped.size();
@@ -240,7 +240,7 @@ TEST(GlobalObstacleMap, ReturnsNearAPriorWallAreThatWall) {
 TEST(GlobalObstacleMap, UsesEachBeamUpToItsRange) {
   // An empty prior map, x from -3 to 2 m on 0.05 m cells; the map takes beams up to 2 m.
   const OccupancyGrid prior(GridGeometry{{-3.0, -1.0}, 0.05, 100, 40});
-  GlobalObstacleMap map(prior, 0.0, 0.0, 2.0);
+  GlobalObstacleMap map(prior, InflationProfile::blocking(0.0), 0.0, 2.0);
   const CellIndex target = map.geometry().cell_of({0.52, 0.0});
   const Pose2 far{{-2.0, 0.0}, 0.0}, near{{-1.0, 0.0}, 0.0};
   std::vector<CellIndex> flipped;

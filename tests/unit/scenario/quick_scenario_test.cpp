@@ -51,7 +51,7 @@ TEST(QuickScenario, IsCheckedAgainstTheMap) {
 TEST(QuickScenario, ItsBudgetComesFromTheLeadersFirstPlan) {
   const std::string map = std::string(FORMATION_SOURCE_DIR) + "/maps/demo/narrowing_corridor.yaml";
   const Scenario far = quick_scenario(map, {0.0, 0.0, 0.0}, {25.0, 0.0}, QuickShape::kWedge, 3, 1.2);
-  const TimeBudget budget = time_budget(far.leader_map, far.formation.planner, {0.0, 0.0}, {25.0, 0.0});
+  const TimeBudget budget = time_budget(far.leader_map, far.formation.planner, far.formation.robot.footprint, {0.0, 0.0}, {25.0, 0.0});
   ASSERT_TRUE(budget.path_length_m.has_value());
   EXPECT_NEAR(*budget.path_length_m, 25.0, 1.0);
   EXPECT_NEAR(budget.duration_s, 2.0 * *budget.path_length_m / 0.3, 1e-9);

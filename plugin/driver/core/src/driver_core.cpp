@@ -28,7 +28,8 @@ namespace {
 std::unique_ptr<LeaderAttraction> leader_attraction(const DriverOptions& options) {
   if (!options.is_leader) return nullptr;
   if (options.leader_map) {
-    return std::make_unique<PlannerReactor>(options.leader_map->to_occupancy_grid(), options.formation.planner);
+    return std::make_unique<PlannerReactor>(options.leader_map->to_occupancy_grid(), options.formation.planner,
+                                            options.formation.robot.footprint);
   }
   return std::make_unique<StraightLineAttraction>(options.formation.attraction);
 }

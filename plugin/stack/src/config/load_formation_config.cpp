@@ -356,15 +356,24 @@ void read_attraction(const Context& ctx, const YAML::Node& node, StraightLineAtt
   r.finish();
 }
 
+void read_inflation(const Context& ctx, const YAML::Node& node, const std::string& where, PlannerInflationOptions* i) {
+  MapReader r(ctx, node, where);
+  i->lethal_margin_m = r.real("lethal_margin_m", i->lethal_margin_m, non_negative());
+  i->cost_radius_m = r.real("cost_radius_m", i->cost_radius_m, non_negative());
+  i->cost_scale = r.real("cost_scale", i->cost_scale, non_negative());
+  i->cost_decay_per_m = r.real("cost_decay_per_m", i->cost_decay_per_m, non_negative());
+  r.finish();
+}
+
 void read_planner(const Context& ctx, const YAML::Node& node, const RobotModel& robot, PlannerReactorOptions* p) {
   MapReader r(ctx, node, "planner");
-  p->global_inflation_radius_m = r.real("global_inflation_radius_m", p->global_inflation_radius_m, non_negative());
+  read_inflation(ctx, r.child("global_inflation"), "planner.global_inflation", &p->global_inflation);
   p->prior_wall_tolerance_m = r.real("prior_wall_tolerance_m", p->prior_wall_tolerance_m, non_negative());
   p->global_map_range_m = r.real("global_map_range_m", p->global_map_range_m, positive());
   p->estar.exact_seed_radius_cells = r.real("exact_seed_radius_cells", p->estar.exact_seed_radius_cells, non_negative());
   p->local_window_cells = r.integer("local_window_cells", p->local_window_cells, 16);
   p->local_resolution_m = r.real("local_resolution_m", p->local_resolution_m, positive());
-  p->local_inflation_radius_m = r.real("local_inflation_radius_m", p->local_inflation_radius_m, non_negative());
+  read_inflation(ctx, r.child("local_inflation"), "planner.local_inflation", &p->local_inflation);
   p->recentre_distance_m = r.real("recentre_distance_m", p->recentre_distance_m, positive());
   p->local_goal_margin_m = r.real("local_goal_margin_m", p->local_goal_margin_m, non_negative());
   p->local_goal_shift_m = r.real("local_goal_shift_m", p->local_goal_shift_m, positive());
@@ -425,6 +434,10 @@ void refuse_moved_keys(const Context& ctx, const YAML::Node& root) {
       {"controller.stall_back_off", "controller.governor.stall_relief.back_off"},
       {"controller.stall_back_off_distance_m", "controller.governor.stall_relief.back_off_distance_m"},
       {"controller.stall_back_off_speed_mps", "controller.governor.stall_relief.back_off_speed_mps"},
+      {"planner.global_inflation_radius_m",
+       "planner.global_inflation.lethal_margin_m (blocked within robot.footprint's inscribed radius plus it)"},
+      {"planner.local_inflation_radius_m",
+       "planner.local_inflation.lethal_margin_m (blocked within robot.footprint's inscribed radius plus it)"},
       {"planner.nd.front_m", "robot.footprint (ND keeps the robot's own footprint clear)"},
       {"planner.nd.back_m", "robot.footprint (ND keeps the robot's own footprint clear)"},
       {"planner.nd.half_width_m", "robot.footprint (ND keeps the robot's own footprint clear)"},

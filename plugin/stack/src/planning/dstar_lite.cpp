@@ -54,6 +54,8 @@ DStarLite::Neighbourhood DStarLite::neighbourhood(const CellIndex& centre) const
     const CellIndex c = neighbour(centre, k);
     around.inside[k] = window_.contains(c);
     around.blocked[k] = around.inside[k] && map_.blocked(c);
+    // In integers, so that equal paths cost exactly the same whatever the order of sums.
+    if (around.inside[k] && !around.blocked[k]) around.milli_cost[k] = std::llround(1000.0 * map_.cost(c));
   }
   return around;
 }
@@ -65,9 +67,9 @@ DStarLite::Cost DStarLite::edge_cost(const Neighbourhood& around, int k) {
   if (dx != 0 && dy != 0) {
     // No cutting the corner of a blocked cell: both side cells must be free.
     if (around.blocked[kCentre + dx] || around.blocked[kCentre + 3 * dy]) return kInf;
-    return kDiagonalCost;
+    return kDiagonalCost * (around.milli_cost[kCentre] + around.milli_cost[k]) / 2000;
   }
-  return kSideCost;
+  return kSideCost * (around.milli_cost[kCentre] + around.milli_cost[k]) / 2000;
 }
 
 DStarLite::Cost DStarLite::cost_through(const CellIndex& centre, const Neighbourhood& around, int k) const {

@@ -14,7 +14,7 @@ constexpr int kAxisNeighbours[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
 EStarPlanner::EStarPlanner(const GridGeometry& geometry, const EStarOptions& options)
     : geometry_(geometry),
       options_(options),
-      blocked_(geometry.cell_count(), 0),
+      cost_(geometry.cell_count(), 1.0),
       seed_(geometry.cell_count(), 0),
       value_(geometry.cell_count(), kInfinity),
       rhs_(geometry.cell_count(), kInfinity),
@@ -64,14 +64,17 @@ bool EStarPlanner::line_of_sight_to_goal(const CellIndex& cell) const {
   return true;
 }
 
-void EStarPlanner::set_blocked(const CellIndex& cell, bool is_blocked) {
+void EStarPlanner::set_blocked(const CellIndex& cell, bool is_blocked) { set_cost(cell, is_blocked ? kBlocked : 1.0); }
+
+void EStarPlanner::set_cost(const CellIndex& cell, double cost_per_m) {
   const std::size_t i = geometry_.linear(cell);
-  if ((blocked_[i] != 0) == is_blocked) return;
-  blocked_[i] = is_blocked ? 1 : 0;
+  if (cost_[i] == cost_per_m) return;
+  const bool flips = (cost_[i] == kBlocked) != (cost_per_m == kBlocked);
+  cost_[i] = cost_per_m;
   if (!goal_world_m_) return;
   const CellIndex goal_cell = geometry_.cell_of(*goal_world_m_);
   const int reach = static_cast<int>(std::ceil(options_.exact_seed_radius_cells)) + 1;
-  if (std::abs(cell.x - goal_cell.x) <= reach && std::abs(cell.y - goal_cell.y) <= reach) {
+  if (flips && std::abs(cell.x - goal_cell.x) <= reach && std::abs(cell.y - goal_cell.y) <= reach) {
     reset_values();
     return;
   }
@@ -83,7 +86,7 @@ void EStarPlanner::set_blocked(const CellIndex& cell, bool is_blocked) {
 }
 
 double EStarPlanner::lookahead(std::size_t index) const {
-  if (blocked_[index]) return kInfinity;
+  if (cost_[index] == kBlocked) return kInfinity;
   if (is_seed(index)) return rhs_[index];
   const std::size_t width = static_cast<std::size_t>(geometry_.width);
   const std::size_t x = index % width, y = index / width;
@@ -93,7 +96,7 @@ double EStarPlanner::lookahead(std::size_t index) const {
   const double up = y + 1 < static_cast<std::size_t>(geometry_.height) ? value_[index + width] : kInfinity;
   const double a = std::min(left, right);
   const double b = std::min(down, up);
-  const double h = geometry_.resolution_m;
+  const double h = cost_[index] * geometry_.resolution_m;
   if (a == kInfinity && b == kInfinity) return kInfinity;
   const double difference = std::abs(a - b);
   if (difference >= h) return std::min(a, b) + h;
@@ -105,7 +108,7 @@ void EStarPlanner::push(std::size_t index) {
 }
 
 void EStarPlanner::update_cell(std::size_t index) {
-  if (!is_seed(index) || blocked_[index]) rhs_[index] = lookahead(index);
+  if (!is_seed(index) || cost_[index] == kBlocked) rhs_[index] = lookahead(index);
   if (value_[index] != rhs_[index]) {
     push(index);
   } else {

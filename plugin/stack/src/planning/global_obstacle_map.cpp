@@ -15,14 +15,14 @@ constexpr int kObstacleScore = 2;
 
 }  // namespace
 
-GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m,
+GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, const InflationProfile& inflation,
                                      double prior_wall_tolerance_m, double range_m)
     : prior_(prior),
-      inflated_(prior.geometry(), inflation_radius_m),
+      inflated_(prior.geometry(), inflation),
       score_(prior.geometry().cell_count(), 0),
       tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))),
       range_m_(range_m),
-      inflation_radius_m_(inflation_radius_m) {
+      lethal_radius_m_(inflation.lethal_radius_m) {
   std::vector<CellIndex> ignored;
   const GridGeometry& g = prior.geometry();
   for (int y = 0; y < g.height; ++y) {
@@ -39,18 +39,18 @@ std::vector<std::uint8_t> GlobalObstacleMap::obstacle_mask() const {
   return mask;
 }
 
-std::vector<CellIndex> GlobalObstacleMap::blocked_cells() const {
+std::vector<CellIndex> GlobalObstacleMap::costed_cells() const {
   std::vector<CellIndex> cells;
   const GridGeometry& g = geometry();
   for (int y = 0; y < g.height; ++y) {
     for (int x = 0; x < g.width; ++x) {
-      if (inflated_.blocked({x, y})) cells.push_back({x, y});
+      if (inflated_.cost({x, y}) != 1.0) cells.push_back({x, y});
     }
   }
   return cells;
 }
 
-void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* flipped) {
+void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* changed) {
   const GridGeometry& g = geometry();
   if (!g.contains(c) || prior_.occupied(c)) return;
   if (delta > 0) {
@@ -68,11 +68,11 @@ void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<
   const int updated = std::clamp(score + delta, 0, kMaxScore);
   if (updated == score) return;
   score = static_cast<std::int8_t>(updated);
-  if (updated >= kObstacleScore && !inflated_.occupied(c)) inflated_.set_occupied(c, true, flipped);
-  if (updated == 0 && inflated_.occupied(c)) inflated_.set_occupied(c, false, flipped);
+  if (updated >= kObstacleScore && !inflated_.occupied(c)) inflated_.set_occupied(c, true, changed);
+  if (updated == 0 && inflated_.occupied(c)) inflated_.set_occupied(c, false, changed);
 }
 
-void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped) {
+void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* changed) {
   const GridGeometry& g = geometry();
   for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) {
     // Beyond range_m_ the beam is not used: a return there is as if there were none.
@@ -85,11 +85,11 @@ void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_ro
       traverse_cells(g.origin_world_m, g.resolution_m, ray.origin_world_m, ray.direction_world, clear_until,
                      [&](const CellIndex& c, double) {
                        // A cell with no evidence has none to lose: most cells a beam crosses.
-                       if (c != hit_cell && g.contains(c) && score_[g.linear(c)] != 0) add_evidence(c, -1, flipped);
+                       if (c != hit_cell && g.contains(c) && score_[g.linear(c)] != 0) add_evidence(c, -1, changed);
                        return true;
                      });
     }
-    if (marks) add_evidence(hit_cell, +1, flipped);
+    if (marks) add_evidence(hit_cell, +1, changed);
   });
 }
 

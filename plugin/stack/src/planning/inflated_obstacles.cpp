@@ -1,22 +1,20 @@
 #include "formation/planning/inflated_obstacles.h"
 
-#include "formation/planning/inflation.h"
-
 namespace formation {
 
-InflatedObstacles::InflatedObstacles(const GridGeometry& geometry, double radius_m)
+InflatedObstacles::InflatedObstacles(const GridGeometry& geometry, const InflationProfile& profile)
     : geometry_(geometry),
-      disk_(inflation_disk(radius_m, geometry.resolution_m)),
-      counts_(geometry.cell_count(), 0),
+      field_(profile, geometry.resolution_m, geometry.cell_count()),
       occupied_(geometry.cell_count(), 0) {}
 
-void InflatedObstacles::set_occupied(const CellIndex& c, bool occupied, std::vector<CellIndex>* flipped) {
+void InflatedObstacles::set_occupied(const CellIndex& c, bool occupied, std::vector<CellIndex>* changed) {
   std::uint8_t& state = occupied_[geometry_.linear(c)];
   if ((state != 0) == occupied) return;
   state = occupied ? 1 : 0;
-  spread_inflation(
-      disk_, c, occupied, [this](const CellIndex& n) { return geometry_.contains(n); },
-      [this](const CellIndex& n) -> std::uint16_t& { return counts_[geometry_.linear(n)]; }, flipped);
+  field_.spread(
+      c, occupied,
+      [this](const CellIndex& n) { return geometry_.contains(n) ? geometry_.linear(n) : InflationField::kNoSlot; },
+      changed);
 }
 
 }  // namespace formation

@@ -1,19 +1,54 @@
 #include "formation/planning/inflation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace formation {
 
-std::vector<CellIndex> inflation_disk(double radius_m, double resolution_m) {
-  const double radius_cells = radius_m / resolution_m;
-  const int reach = static_cast<int>(std::ceil(radius_cells));
-  std::vector<CellIndex> disk;
+double InflationProfile::cost_at(double distance_m) const {
+  if (distance_m <= lethal_radius_m) return std::numeric_limits<double>::infinity();
+  if (distance_m > cost_radius_m) return 1.0;
+  return 1.0 + cost_scale * std::exp(-cost_decay_per_m * (distance_m - lethal_radius_m));
+}
+
+InflationField::InflationField(const InflationProfile& profile, double resolution_m, std::size_t slot_count) {
+  const double h = resolution_m;
+  const double lethal_cells = profile.lethal_radius_m / h;
+  // Cost bands only where there is a cost to give.
+  const double cost_cells = profile.cost_scale > 0.0 ? std::max(lethal_cells, profile.cost_radius_m / h) : lethal_cells;
+  const int cost_bands = std::min(254, static_cast<int>(std::ceil(cost_cells - lethal_cells - 1e-9)));
+  band_count_ = static_cast<std::size_t>(1 + std::max(0, cost_bands));
+  band_cost_.assign(band_count_ + 1, 1.0);
+  band_cost_[0] = std::numeric_limits<double>::infinity();
+  std::vector<double> band_nearest_m(band_count_, std::numeric_limits<double>::infinity());
+  const int reach = static_cast<int>(std::ceil(cost_cells));
   for (int dy = -reach; dy <= reach; ++dy) {
     for (int dx = -reach; dx <= reach; ++dx) {
-      if (within_inflation(std::hypot(dx, dy), radius_cells)) disk.push_back({dx, dy});
+      const double d_cells = std::hypot(dx, dy);
+      int band;
+      if (within_inflation(d_cells, lethal_cells)) {
+        band = 0;
+      } else if (within_inflation(d_cells, cost_cells)) {
+        band = std::clamp(static_cast<int>(std::ceil(d_cells - lethal_cells - 1e-9)), 1, cost_bands);
+      } else {
+        continue;
+      }
+      disk_.push_back({{dx, dy}, static_cast<std::uint8_t>(band)});
+      band_nearest_m[band] = std::min(band_nearest_m[band], d_cells * h);
     }
   }
-  return disk;
+  // A band costs what its nearest cells cost: the cost never falls short of the profile's.
+  for (std::size_t b = 1; b < band_count_; ++b) {
+    if (std::isfinite(band_nearest_m[b])) band_cost_[b] = std::max(1.0, profile.cost_at(band_nearest_m[b]));
+  }
+  counts_.assign(slot_count * band_count_, 0);
+  nearest_band_.assign(slot_count, static_cast<std::uint8_t>(band_count_));
+}
+
+void InflationField::clear(std::size_t slot) {
+  std::fill_n(counts_.begin() + static_cast<std::ptrdiff_t>(slot * band_count_), band_count_, std::uint16_t{0});
+  nearest_band_[slot] = static_cast<std::uint8_t>(band_count_);
 }
 
 }  // namespace formation

@@ -9,15 +9,16 @@
 
 namespace formation {
 
-PlannerReactor::PlannerReactor(const OccupancyGrid& prior_map, const PlannerReactorOptions& options)
+PlannerReactor::PlannerReactor(const OccupancyGrid& prior_map, const PlannerReactorOptions& options,
+                               const Footprint& footprint)
     : options_(options),
-      global_map_(prior_map, options.global_inflation_radius_m, options.prior_wall_tolerance_m,
+      global_map_(prior_map, options.global_inflation.profile(footprint), options.prior_wall_tolerance_m,
                   options.global_map_range_m),
       estar_(prior_map.geometry(), options.estar),
-      local_map_(options.local_window_cells, options.local_resolution_m, options.local_inflation_radius_m),
+      local_map_(options.local_window_cells, options.local_resolution_m, options.local_inflation.profile(footprint)),
       dstar_(local_map_),
       nd_(options.nd) {
-  for (const CellIndex& c : global_map_.blocked_cells()) estar_.set_blocked(c, true);
+  for (const CellIndex& c : global_map_.costed_cells()) estar_.set_cost(c, global_map_.cost(c));
 }
 
 void PlannerReactor::set_goal(const Eigen::Vector2d& goal_world_m) {
@@ -45,7 +46,7 @@ std::optional<PlanBlockage> PlannerReactor::diagnose_blockage(const Eigen::Vecto
     return std::nullopt;
   }
   return find_plan_blockage(g, global_map_.obstacle_mask(), leader_world_m, *goal_world_m_,
-                            global_map_.inflation_radius_m());
+                            global_map_.lethal_radius_m());
 }
 
 void PlannerReactor::clear_goal() {
@@ -116,12 +117,12 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   if (!any_reading) return stop(AttractionStatus::kNoScan);
 
   // Global level: what a new scan shows goes into the map; E* repairs only what changed.
-  flipped_.clear();
-  if (scan_is_new) global_map_.integrate(*scan, T_world_leader, &flipped_);
+  changed_.clear();
+  if (scan_is_new) global_map_.integrate(*scan, T_world_leader, &changed_);
   const GridGeometry& g = global_map_.geometry();
   bool path_blocked = false;
-  for (const CellIndex& c : flipped_) {
-    estar_.set_blocked(c, global_map_.blocked(c));
+  for (const CellIndex& c : changed_) {
+    estar_.set_cost(c, global_map_.cost(c));
     if (!global_map_.blocked(c)) continue;
     for (const Eigen::Vector2d& q : status_.global_path) {
       const CellIndex on_path = g.cell_of(q);
@@ -168,16 +169,16 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   const Eigen::Vector2d window_centre =
       window.resolution_m() * (Eigen::Vector2d(window.min_cell().x, window.min_cell().y) +
                                Eigen::Vector2d::Constant(0.5 * window.size()));
-  flipped_.clear();
+  changed_.clear();
   entered_.clear();
   if (!window_placed_ || (p - window_centre).norm() > options_.recentre_distance_m) {
-    local_map_.move_to(window.min_cell_centred_on(p), &flipped_, &entered_);
+    local_map_.move_to(window.min_cell_centred_on(p), &changed_, &entered_);
     if (!window_placed_) status_.local_goal.reset();
     window_placed_ = true;
     dstar_.window_moved(entered_);
   }
-  if (scan_is_new) local_map_.integrate(*scan, T_world_leader, &flipped_);
-  dstar_.cells_changed(flipped_);
+  if (scan_is_new) local_map_.integrate(*scan, T_world_leader, &changed_);
+  dstar_.cells_changed(changed_);
   update_local_goal(p);
   status_.local_path.clear();
   if (status_.local_goal) {

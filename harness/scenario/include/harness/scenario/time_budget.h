@@ -23,9 +23,10 @@ struct TimeBudget {
 inline constexpr double kTypicalFormationSpeed_mps = 0.3;
 
 /// The budget of a run from `start_world_m` to `goal_world_m` on `leader_map` [m]: the
-/// length of the path E* plans there with `planner` (the leader's own first plan) over
-/// kTypicalFormationSpeed_mps, times 2, and at least 60 s.
+/// length of the path E* plans there with `planner` for a leader of `footprint` (its own
+/// first plan) over kTypicalFormationSpeed_mps, times 2, and at least 60 s.
 TimeBudget time_budget(const formation::OccupancyMap& leader_map, const formation::PlannerReactorOptions& planner,
-                       const Eigen::Vector2d& start_world_m, const Eigen::Vector2d& goal_world_m);
+                       const formation::Footprint& footprint, const Eigen::Vector2d& start_world_m,
+                       const Eigen::Vector2d& goal_world_m);
 
 }  // namespace harness

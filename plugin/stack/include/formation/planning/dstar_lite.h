@@ -18,7 +18,9 @@ namespace formation {
 /// inside its rolling window.
 ///
 /// Costs: a move to a side neighbour costs one cell size, to a diagonal one 1.4142 cell
-/// sizes [m]; a move into a blocked cell or out of the window is impossible, and a diagonal
+/// sizes [m], times the mean of the two cells' costs per metre (1 away from obstacles, more
+/// near them: the map's InflationProfile); a move into a blocked cell or out of the window
+/// is impossible, and a diagonal
 /// move may not cut the corner of a blocked cell. Costs are kept as integers (10000 and
 /// 14142 units a move): with floating-point costs, keys that tie exactly in theory differ
 /// by an ulp depending on the order of the sums, the queue then stops a plan one cell
@@ -36,22 +38,22 @@ class DStarLite {
   void set_goal(const CellIndex& goal);
   const std::optional<CellIndex>& goal() const { return goal_; }
 
-  /// Tells the search that these cells changed (their blocked state flipped, or they
+  /// Tells the search that these cells changed (their cost changed, or they
   /// entered or left the window). The window passed at construction must already show
   /// its new position.
   void cells_changed(const std::vector<CellIndex>& cells);
   /// The window moved: `entered` are the cells that came in (fresh state).
   void window_moved(const std::vector<CellIndex>& entered);
 
-  /// Plans from `start` (inside the window) to the goal. Returns the cost of the path [m],
-  /// +inf when there is none. Returns the cells expanded in `expanded` if given.
+  /// Plans from `start` (inside the window) to the goal. Returns the cost of the path [m,
+  /// weighted by the cells' costs], +inf when there is none. Returns the cells expanded in `expanded` if given.
   double plan(const CellIndex& start, std::size_t* expanded = nullptr);
 
   /// The path from the start of the last plan to the goal, cell centres in world [m];
   /// empty when there is none.
   std::vector<Eigen::Vector2d> path() const;
 
-  /// g of a cell: its cost-to-goal as far as the search knows [m].
+  /// g of a cell: its cost-to-goal as far as the search knows [m, weighted].
   double cost_to_goal(const CellIndex& cell) const;
 
  private:
@@ -76,11 +78,12 @@ class DStarLite {
   };
 
   /// A cell's 3 x 3 neighbourhood, index (dy + 1) * 3 + (dx + 1): which cells lie in the
-  /// window and which are blocked, read once, since the eight moves out of the centre
-  /// depend on these nine cells and no others.
+  /// window, which are blocked and what the others cost (in thousandths), read once, since
+  /// the eight moves out of the centre depend on these nine cells and no others.
   struct Neighbourhood {
     std::array<bool, 9> inside{};
     std::array<bool, 9> blocked{};
+    std::array<Cost, 9> milli_cost{};
   };
   Neighbourhood neighbourhood(const CellIndex& centre) const;
   /// Cell k of the neighbourhood of `centre`.

@@ -24,12 +24,14 @@ struct EStarOptions {
 };
 
 /// E*, Philippsen's interpolated and dynamically replanning navigation function, on a
-/// grid of blocked and free cells.
+/// grid of cells each with a cost per metre crossed (1 in open space, more near obstacles,
+/// +inf when blocked).
 ///
-/// The value of a cell approximates the length of the shortest obstacle-free path from its
-/// centre to the goal [m]: it solves the Eikonal equation |grad T| = 1 with the
-/// first-order upwind interpolation of two neighbours, one along each axis
-/// (T = (a + b + sqrt(2h^2 - (a - b)^2)) / 2 when |a - b| < h, min(a, b) + h otherwise),
+/// The value of a cell approximates the cost of the cheapest obstacle-free path from its
+/// centre to the goal (its length [m] where every cell costs 1): it solves the Eikonal
+/// equation |grad T| = c with the first-order upwind interpolation of two neighbours, one
+/// along each axis (with H = c h: T = (a + b + sqrt(2H^2 - (a - b)^2)) / 2 when
+/// |a - b| < H, min(a, b) + H otherwise),
 /// so paths are not bound to the grid's 8 directions. Values are kept as in LPA*: each
 /// cell has its value and its one-step lookahead, and changed cells are put on a priority
 /// queue, so a change repairs only the cells it affects, and only as far as the query
@@ -49,11 +51,15 @@ class EStarPlanner {
   void set_goal(const Eigen::Vector2d& goal_world_m);
   const std::optional<Eigen::Vector2d>& goal() const { return goal_world_m_; }
 
-  /// Marks a cell blocked (an inflated obstacle) or free; the repair happens lazily at
-  /// the next repair_until() or repair_all(). A change near the goal (inside the exact
-  /// seed disk) restarts propagation, since it can change which cells see the goal.
+  /// Sets a cell's cost per metre crossed, >= 1, or +inf to block it (an inflated
+  /// obstacle); the repair happens lazily at the next repair_until() or repair_all(). A
+  /// cell blocked or freed near the goal (inside the exact seed disk) restarts
+  /// propagation, since it can change which cells see the goal.
+  void set_cost(const CellIndex& cell, double cost_per_m);
+  /// set_cost with +inf (blocked) or 1 (free).
   void set_blocked(const CellIndex& cell, bool blocked);
-  bool blocked(const CellIndex& cell) const { return blocked_[geometry_.linear(cell)] != 0; }
+  bool blocked(const CellIndex& cell) const { return cost_[geometry_.linear(cell)] == kBlocked; }
+  double cost(const CellIndex& cell) const { return cost_[geometry_.linear(cell)]; }
 
   /// Propagates until the cell holding `robot_world_m` has its final value, or nothing is
   /// left to propagate. Returns the number of cells expanded.
@@ -61,7 +67,7 @@ class EStarPlanner {
   /// Propagates until every cell has its final value. Returns the cells expanded.
   std::size_t repair_all();
 
-  /// The navigation function at a cell [m]; +inf when blocked or unreachable. Final only
+  /// The navigation function at a cell [m, weighted by cell costs]; +inf when blocked or unreachable. Final only
   /// for cells the last repair made consistent.
   double value(const CellIndex& cell) const { return value_[geometry_.linear(cell)]; }
   /// True when nothing is waiting to be propagated.
@@ -87,7 +93,8 @@ class EStarPlanner {
   GridGeometry geometry_;
   EStarOptions options_;
   std::optional<Eigen::Vector2d> goal_world_m_;
-  std::vector<std::uint8_t> blocked_;
+  static constexpr double kBlocked = std::numeric_limits<double>::infinity();
+  std::vector<double> cost_;
   std::vector<std::uint8_t> seed_;
   std::vector<double> value_;
   std::vector<double> rhs_;

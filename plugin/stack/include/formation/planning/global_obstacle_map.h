@@ -12,7 +12,7 @@
 namespace formation {
 
 /// The global planner's map: the prior map's obstacles, which stay, plus what the
-/// leader's scans show, which may come and go, grown by the inflation radius.
+/// leader's scans show, which may come and go, grown into cell costs by an InflationProfile.
 ///
 /// Scan evidence is a per-cell score: a return in a cell adds one (up to 3), a beam
 /// crossing it subtracts one (down to 0); a cell becomes an obstacle at 2 and stops being
@@ -23,33 +23,36 @@ namespace formation {
 /// nothing, and the cells beyond it keep their evidence.
 class GlobalObstacleMap {
  public:
-  /// inflation_radius_m, prior_wall_tolerance_m >= 0 and range_m > 0, all in metres.
-  GlobalObstacleMap(const OccupancyGrid& prior, double inflation_radius_m, double prior_wall_tolerance_m = 0.0,
+  /// prior_wall_tolerance_m >= 0 and range_m > 0, in metres.
+  GlobalObstacleMap(const OccupancyGrid& prior, const InflationProfile& inflation, double prior_wall_tolerance_m = 0.0,
                     double range_m = std::numeric_limits<double>::infinity());
 
   const GridGeometry& geometry() const { return inflated_.geometry(); }
   bool blocked(const CellIndex& c) const { return inflated_.blocked(c); }
+  /// Cost per metre crossed of cell `c`: +inf when blocked, >= 1 otherwise.
+  double cost(const CellIndex& c) const { return inflated_.cost(c); }
   bool prior_obstacle(const CellIndex& c) const { return prior_.occupied(c); }
   /// The obstacle cells before inflation (the prior's and the scans'), row-major.
   std::vector<std::uint8_t> obstacle_mask() const;
-  double inflation_radius_m() const { return inflation_radius_m_; }
+  /// Obstacles block the cells whose centres lie within this of theirs [m].
+  double lethal_radius_m() const { return lethal_radius_m_; }
 
-  /// The cells whose blocked state the prior map sets, to seed a planner.
-  std::vector<CellIndex> blocked_cells() const;
+  /// The cells whose cost the prior map raises above 1, to seed a planner.
+  std::vector<CellIndex> costed_cells() const;
 
-  /// Integrates a scan taken at T_world_robot; appends the cells whose blocked state
-  /// flipped to `flipped`.
-  void integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* flipped);
+  /// Integrates a scan taken at T_world_robot; appends the cells whose cost changed to
+  /// `changed`.
+  void integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* changed);
 
  private:
-  void add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* flipped);
+  void add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* changed);
 
   OccupancyGrid prior_;
   InflatedObstacles inflated_;
   std::vector<std::int8_t> score_;
   int tolerance_cells_ = 1;
   double range_m_;
-  double inflation_radius_m_;
+  double lethal_radius_m_;
 };
 
 }  // namespace formation

@@ -4,30 +4,30 @@
 #include <vector>
 
 #include "formation/planning/grid_geometry.h"
+#include "formation/planning/inflation.h"
 
 namespace formation {
 
-/// Obstacle cells grown by a radius, kept incrementally: each cell counts the occupied
-/// cells whose centre lies within the radius of its own, so adding or removing one
-/// obstacle cell touches only its disk, and the cells whose blocked state flipped are
-/// reported for the planner to repair.
+/// Obstacle cells on a fixed grid, grown into cell costs by an InflationProfile and kept
+/// incrementally: adding or removing one obstacle cell touches only its disk, and the cells
+/// whose cost changed are reported for the planner to repair.
 class InflatedObstacles {
  public:
-  /// `radius_m` >= 0: a cell is blocked when an occupied cell's centre is within it.
-  InflatedObstacles(const GridGeometry& geometry, double radius_m);
+  InflatedObstacles(const GridGeometry& geometry, const InflationProfile& profile);
 
   const GridGeometry& geometry() const { return geometry_; }
-  bool blocked(const CellIndex& c) const { return counts_[geometry_.linear(c)] > 0; }
+  bool blocked(const CellIndex& c) const { return field_.blocked(geometry_.linear(c)); }
+  /// Cost per metre crossed of cell `c`: +inf when blocked, >= 1 otherwise.
+  double cost(const CellIndex& c) const { return field_.cost(geometry_.linear(c)); }
   bool occupied(const CellIndex& c) const { return occupied_[geometry_.linear(c)] != 0; }
 
-  /// Marks `c` (inside the grid) occupied or free; appends to `flipped` every cell whose
-  /// blocked state changed. Setting a cell to the state it has changes nothing.
-  void set_occupied(const CellIndex& c, bool occupied, std::vector<CellIndex>* flipped);
+  /// Marks `c` (inside the grid) occupied or free; appends to `changed` every cell whose
+  /// cost changed. Setting a cell to the state it has changes nothing.
+  void set_occupied(const CellIndex& c, bool occupied, std::vector<CellIndex>* changed);
 
  private:
   GridGeometry geometry_;
-  std::vector<CellIndex> disk_;  // offsets within the radius
-  std::vector<std::uint16_t> counts_;
+  InflationField field_;
   std::vector<std::uint8_t> occupied_;
 };
 

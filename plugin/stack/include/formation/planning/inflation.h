@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -13,26 +15,102 @@ inline bool within_inflation(double distance_cells, double radius_cells) {
   return distance_cells * distance_cells <= radius_cells * radius_cells + 1e-9;
 }
 
-/// Offsets of the cells whose centres lie within `radius_m` of a cell's centre, on cells
-/// of `resolution_m` [m].
-std::vector<CellIndex> inflation_disk(double radius_m, double resolution_m);
+/// How a planner's obstacles grow into cell costs, in the manner of Nav2's inflation layer:
+/// a cell whose centre lies within `lethal_radius_m` of an obstacle cell's centre is blocked;
+/// beyond it and out to `cost_radius_m` a cell costs 1 + cost_scale exp(-cost_decay_per_m
+/// (d - lethal_radius_m)) per metre crossed, so plans keep to the middle of a passage; farther
+/// out it costs 1. With cost_scale 0 the profile blocks and nothing more.
+struct InflationProfile {
+  double lethal_radius_m = 0.0;   ///< >= 0 [m]
+  double cost_radius_m = 0.0;     ///< >= lethal_radius_m [m]
+  double cost_scale = 0.0;        ///< >= 0, the extra cost just outside the lethal radius
+  double cost_decay_per_m = 0.0;  ///< >= 0 [1/m]
 
-/// Adds (`occupied`) or removes the contribution of obstacle cell `c` to the inflation
-/// counts of the cells of `disk` around it. `count_of(cell)` gives a reference to a
-/// cell's count, `contains(cell)` whether it exists; cells whose count goes from 0 to 1 or
-/// from 1 to 0 (their blocked state flipped) are appended to `flipped`.
-template <typename Contains, typename CountOf>
-void spread_inflation(const std::vector<CellIndex>& disk, const CellIndex& c, bool occupied, const Contains& contains,
-                      const CountOf& count_of, std::vector<CellIndex>* flipped) {
-  for (const CellIndex& offset : disk) {
-    const CellIndex n{c.x + offset.x, c.y + offset.y};
-    if (!contains(n)) continue;
-    std::uint16_t& count = count_of(n);
+  /// Cost per metre of a cell whose centre lies `distance_m` from the nearest obstacle
+  /// cell's centre: +inf within the lethal radius.
+  double cost_at(double distance_m) const;
+
+  /// A profile that blocks within `radius_m` [m] and adds no cost beyond.
+  static InflationProfile blocking(double radius_m) { return {radius_m, radius_m, 0.0, 0.0}; }
+};
+
+/// The cells around obstacle cells, each with the cost the profile gives it, kept by
+/// counting: every slot counts, per distance band, the obstacle cells around it, so adding
+/// or removing one obstacle cell touches only its disk of cost_radius_m, and the cells
+/// whose cost changed are reported for the planner to repair. Band 0 is the lethal disk;
+/// the bands beyond are one cell wide (cell centres lie at discrete distances anyway).
+class InflationField {
+ public:
+  /// `slot_count` slots of storage, on cells of `resolution_m` [m].
+  InflationField(const InflationProfile& profile, double resolution_m, std::size_t slot_count);
+
+  bool blocked(std::size_t slot) const { return nearest_band_[slot] == 0; }
+  /// Cost per metre crossed of the cell in `slot`: +inf when blocked, >= 1 otherwise.
+  double cost(std::size_t slot) const { return band_cost_[nearest_band_[slot]]; }
+  /// Counts slot `slot`, holding cell `c`, from scratch: the obstacle cells of its disk
+  /// for which `occupied(cell)` holds (a rolling window's cell that entered beside
+  /// obstacles that stayed).
+  template <typename Occupied>
+  void recount(std::size_t slot, const CellIndex& c, const Occupied& occupied);
+
+  /// Adds (`occupied`) or removes obstacle cell `c`'s contribution to the cells of its disk.
+  /// `slot_of(cell)` gives the storage slot of a cell, or kNoSlot when it has none; cells
+  /// whose cost changed are appended to `changed`.
+  template <typename SlotOf>
+  void spread(const CellIndex& c, bool occupied, const SlotOf& slot_of, std::vector<CellIndex>* changed);
+
+  static constexpr std::size_t kNoSlot = static_cast<std::size_t>(-1);
+
+ private:
+  struct Offset {
+    CellIndex offset;
+    std::uint8_t band;
+  };
+  std::uint16_t& count(std::size_t slot, std::uint8_t band) { return counts_[slot * band_count_ + band]; }
+  /// Forgets everything counted at `slot`.
+  void clear(std::size_t slot);
+
+  std::vector<Offset> disk_;
+  std::vector<double> band_cost_;  // per band, and one more for "no obstacle near": 1
+  std::size_t band_count_;
+  std::vector<std::uint16_t> counts_;
+  std::vector<std::uint8_t> nearest_band_;  // band_count_ when no obstacle is near
+};
+
+template <typename SlotOf>
+void InflationField::spread(const CellIndex& c, bool occupied, const SlotOf& slot_of,
+                            std::vector<CellIndex>* changed) {
+  const auto none = static_cast<std::uint8_t>(band_count_);
+  for (const Offset& o : disk_) {
+    const CellIndex n{c.x + o.offset.x, c.y + o.offset.y};
+    const std::size_t slot = slot_of(n);
+    if (slot == kNoSlot) continue;
+    std::uint8_t& nearest = nearest_band_[slot];
+    std::uint16_t& k = count(slot, o.band);
     if (occupied) {
-      if (count++ == 0) flipped->push_back(n);
-    } else {
-      if (--count == 0) flipped->push_back(n);
+      ++k;
+      if (o.band < nearest) {
+        nearest = o.band;
+        changed->push_back(n);
+      }
+    } else if (--k == 0 && o.band == nearest) {
+      std::uint8_t next = o.band;
+      while (next < none && count(slot, next) == 0) ++next;
+      nearest = next;
+      changed->push_back(n);
     }
+  }
+}
+
+template <typename Occupied>
+void InflationField::recount(std::size_t slot, const CellIndex& c, const Occupied& occupied) {
+  clear(slot);
+  std::uint8_t& nearest = nearest_band_[slot];
+  // The disk is symmetric: the obstacle cells whose disks hold c are c's own disk.
+  for (const Offset& o : disk_) {
+    if (!occupied(CellIndex{c.x + o.offset.x, c.y + o.offset.y})) continue;
+    ++count(slot, o.band);
+    nearest = std::min(nearest, o.band);
   }
 }
 

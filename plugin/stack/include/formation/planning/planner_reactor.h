@@ -47,8 +47,9 @@ struct PlannerStatus {
 /// motion since it was first given (HeldScan, in the world frame of the leader's state).
 class PlannerReactor final : public LeaderAttraction {
  public:
-  /// `prior_map`: the leader's map (obstacles known beforehand; unknown space is free).
-  PlannerReactor(const OccupancyGrid& prior_map, const PlannerReactorOptions& options);
+  /// `prior_map`: the leader's map (obstacles known beforehand; unknown space is free);
+  /// `footprint`: the leader's, from which both levels grow obstacles.
+  PlannerReactor(const OccupancyGrid& prior_map, const PlannerReactorOptions& options, const Footprint& footprint);
 
   void set_goal(const Eigen::Vector2d& goal_world_m) override;
   void clear_goal() override;
@@ -79,7 +80,7 @@ class PlannerReactor final : public LeaderAttraction {
   PlannerStatus status_;
   ScanPoints scan_points_;
   HeldScan held_scan_;
-  std::vector<CellIndex> flipped_;
+  std::vector<CellIndex> changed_;
   std::vector<CellIndex> entered_;
   bool window_placed_ = false;
   Eigen::Vector2d progress_anchor_m_ = Eigen::Vector2d::Zero();

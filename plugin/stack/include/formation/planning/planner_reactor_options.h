@@ -1,16 +1,37 @@
 #pragma once
 
+#include <algorithm>
+
 #include "formation/planning/estar_planner.h"
+#include "formation/planning/inflation.h"
 #include "formation/planning/nearness_diagram.h"
+#include "formation/robot/footprint.h"
 
 namespace formation {
 
+/// How a planning level grows obstacles (InflationProfile), from the robot's footprint:
+/// lethal at its inscribed radius plus a margin, so any gap the footprint fits through
+/// stays open, and a cost that decays beyond, so plans keep to the middle of a passage.
+struct PlannerInflationOptions {
+  /// Blocked within the footprint's inscribed radius plus this [m], >= 0.
+  double lethal_margin_m = 0.05;
+  /// The extra cost reaches this far from an obstacle cell's centre [m], >= 0.
+  double cost_radius_m = 0.8;
+  /// The extra cost just outside the lethal radius (a cell there costs 1 + this), >= 0.
+  double cost_scale = 2.0;
+  /// The extra cost falls by e every 1 / cost_decay_per_m metres [1/m], >= 0.
+  double cost_decay_per_m = 6.0;
+
+  InflationProfile profile(const Footprint& footprint) const {
+    const double lethal_m = footprint.inscribed_radius_m() + lethal_margin_m;
+    return {lethal_m, std::max(lethal_m, cost_radius_m), cost_scale, cost_decay_per_m};
+  }
+};
+
 /// Parameters of the leader's planner-reactor (paper, section III-B).
 struct PlannerReactorOptions {
-  /// Global level (E*): obstacles are grown by this radius, the robot's plus a margin [m],
-  /// >= 0. On 0.5 m cells a radius under 0.5 m blocks the obstacle cells alone, so a
-  /// passage one robot wide stays open; the local level keeps the real clearance.
-  double global_inflation_radius_m = 0.45;
+  /// Global level (E*): obstacles grown into cell costs.
+  PlannerInflationOptions global_inflation;
   /// Scan returns within this of a wall of the prior map are that wall, not a new
   /// obstacle [m], >= 0 (at least the next cell). 0.1 m: in Stage a wall is seen up to a
   /// pixel or two off the bitmap's cells, and those returns closed the narrow passage's
@@ -26,8 +47,10 @@ struct PlannerReactorOptions {
   /// resolution, moving with the leader (defaults: 160 x 0.05 m = 8 m x 8 m).
   int local_window_cells = 160;
   double local_resolution_m = 0.05;
-  /// The local map grows obstacles by this radius: a Pioneer's half width plus 5 cm [m].
-  double local_inflation_radius_m = 0.30;
+  /// Local level (D* Lite): blocked as the global level, with no cost beyond by default: on
+  /// its 0.05 m cells the cost's disk is seven times the lethal one, and it bought nothing
+  /// measurable (docs/decisions.md, "Planner inflation").
+  PlannerInflationOptions local_inflation{0.05, 0.8, 0.0, 6.0};
   /// The window re-centres on the leader when it has drifted this far from its centre [m].
   double recentre_distance_m = 1.0;
   /// The local goal is where the global path leaves the window shrunk by this margin [m];
