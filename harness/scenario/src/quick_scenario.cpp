@@ -86,8 +86,9 @@ Scenario quick_scenario(const std::string& map_yaml, const Eigen::Vector3d& star
   s.goal_world_m = goal;
   check_scenario_geometry(s);
   // The budget follows the map: the leader's own first plan, at a formation's pace.
-  s.duration_s = std::ceil(time_budget(s.leader_map, s.formation.planner, s.formation.robot.footprint, s.T_world_leader_start.translation_m,
-                                       s.goal_world_m).duration_s);
+  s.duration_s = std::ceil(time_budget(s.leader_map, s.formation.planner, s.formation.robot.footprint,
+                                       s.T_world_leader_start.translation_m, s.goal_world_m)
+                               .duration_s);
   return s;
 }
 

@@ -145,8 +145,9 @@ SuiteCase draw_suite_case(std::uint64_t suite_seed, std::size_t index) {
       person.back_and_forth = true;
       s.people.push_back(person);
     }
-    s.duration_s = std::ceil(time_budget(s.leader_map, s.formation.planner, s.formation.robot.footprint, s.T_world_leader_start.translation_m,
-                                         s.goal_world_m).duration_s);
+    s.duration_s = std::ceil(time_budget(s.leader_map, s.formation.planner, s.formation.robot.footprint,
+                                         s.T_world_leader_start.translation_m, s.goal_world_m)
+                                 .duration_s);
     c.map_description = drawn.description;
     c.formation_yaml = quick_formation_yaml(c.shape, c.robots, c.spacing_m);
     return c;
