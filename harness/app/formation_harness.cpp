@@ -298,8 +298,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   double duration_s = -1.0;
   run->add_option("--duration", duration_s,
-                  "simulated time, replacing the scenario's [s]; quick mode's default: twice the leader's first "
-                  "E* path at 0.3 m/s, at least 60 s")
+                  "simulated time, replacing the scenario's [s]; the default in quick mode, and for a scenario "
+                  "file without duration_s: twice the leader's first E* path at 0.3 m/s, at least 60 s")
       ->check(CLI::PositiveNumber);
   run->add_option("--out", out_dir, "directory for the results")->required();
   run->add_option("--seed", seed, "seed, replacing the scenario's")->check(CLI::NonNegativeNumber);

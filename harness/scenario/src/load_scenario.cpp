@@ -1,6 +1,7 @@
 #include "harness/scenario/load_scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "formation/config/detail/yaml_reader.h"
 #include "formation/config/load_formation_config.h"
 #include "formation/maps/load_map.h"
+#include "harness/scenario/time_budget.h"
 #include "read_observations.h"
 
 namespace harness {
@@ -196,6 +198,7 @@ Scenario load_scenario(const std::string& path) {
       "leader_planner", s.leader_planner,
       {{"planner_reactor", LeaderPlanner::kPlannerReactor}, {"straight_line", LeaderPlanner::kStraightLine}});
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
+  const bool duration_given = r.has("duration_s");
   s.duration_s = r.real("duration_s", s.duration_s, positive());
   s.physics_step_s = r.real("physics_step_ms", 1000.0 * s.physics_step_s, positive()) / 1000.0;
   s.control_period_s = r.real("control_period_ms", 1000.0 * s.control_period_s, positive()) / 1000.0;
@@ -262,6 +265,12 @@ Scenario load_scenario(const std::string& path) {
   if (r.has("observations")) s.observations = read_observations(ctx, r.child("observations"), s.world_map);
   r.finish();
   check_scenario_geometry(s);
+  // Left out, the budget follows the map, as in quick mode: the leader's first plan.
+  if (!duration_given) {
+    s.duration_s = std::ceil(time_budget(s.leader_map, s.formation.planner, s.formation.robot.footprint,
+                                         s.T_world_leader_start.translation_m, s.goal_world_m)
+                                 .duration_s);
+  }
   return s;
 }
 

@@ -1,7 +1,9 @@
 // Scenario files: the bundled default loads, and every kind of bad input is rejected with
 // the file, key and value named.
 #include "harness/scenario/load_scenario.h"
+#include "harness/scenario/time_budget.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -63,6 +65,18 @@ TEST_F(ScenarioFiles, BundledDefaultLoads) {
   EXPECT_DOUBLE_EQ(s.radio.latency_s, 0.02);
   EXPECT_NEAR(s.localisation.heading_sigma_rad, 0.5 * M_PI / 180.0, 1e-12);
   EXPECT_EQ(s.laser.beam_count(), 181u);
+}
+
+// Left out, the duration follows the map as in quick mode: the leader's first E* path
+// (25 m here) at a formation's pace, with the budget's factor; given, it is kept.
+TEST_F(ScenarioFiles, ADurationLeftOutIsTheBudgetOfTheLeadersFirstPlan) {
+  const Scenario s = load_scenario(write(kGood));
+  const TimeBudget budget =
+      time_budget(s.leader_map, s.formation.planner, s.formation.robot.footprint, {0.0, 0.0}, {25.0, 0.0});
+  ASSERT_TRUE(budget.path_length_m.has_value());
+  EXPECT_DOUBLE_EQ(s.duration_s, std::ceil(budget.duration_s));
+  EXPECT_NEAR(s.duration_s, 2.0 * 25.0 / kTypicalFormationSpeed_mps, 5.0);
+  EXPECT_DOUBLE_EQ(load_scenario(write(std::string(kGood) + "duration_s: 50\n")).duration_s, 50.0);
 }
 
 TEST_F(ScenarioFiles, ReadsPeopleAndModels) {

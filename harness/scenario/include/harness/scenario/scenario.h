@@ -43,6 +43,7 @@ struct Scenario {
   Eigen::Vector2d goal_world_m = Eigen::Vector2d::Zero();
   LeaderPlanner leader_planner = LeaderPlanner::kPlannerReactor;
   std::uint64_t seed = 1;
+  /// How long the run may take [s]; a scenario file that leaves it out gets time_budget()'s.
   double duration_s = 120.0;
   double physics_step_s = 0.01;
   /// The controllers' period in the run, replacing the formation config's [s].
