@@ -67,8 +67,8 @@ class EStarPlanner {
   /// Propagates until every cell has its final value. Returns the cells expanded.
   std::size_t repair_all();
 
-  /// The navigation function at a cell [m, weighted by cell costs]; +inf when blocked or unreachable. Final only
-  /// for cells the last repair made consistent.
+  /// The navigation function at a cell [m, weighted by the cells' costs]; +inf when blocked
+  /// or unreachable. Final only for cells the last repair made consistent.
   double value(const CellIndex& cell) const { return value_[geometry_.linear(cell)]; }
   /// True when nothing is waiting to be propagated.
   bool fully_consistent() const;

@@ -22,6 +22,7 @@ struct PlannerInflationOptions {
   /// The extra cost falls by e every 1 / cost_decay_per_m metres [1/m], >= 0.
   double cost_decay_per_m = 6.0;
 
+  /// The profile for a robot of `footprint` (robot frame, m).
   InflationProfile profile(const Footprint& footprint) const {
     const double lethal_m = footprint.inscribed_radius_m() + lethal_margin_m;
     return {lethal_m, std::max(lethal_m, cost_radius_m), cost_scale, cost_decay_per_m};
