@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 
 #include <unistd.h>
@@ -105,21 +106,29 @@ TEST(HarnessRun, LeaderDrivenIntoAWallIsCaught) {
   EXPECT_GT(braked.min_clearance_m, 0.0);
 }
 
+// A cross wall at x = 12 m, two cells thick, on each of `maps`, with one door of `door_m`
+// centred at y = `door_centre_y_m`.
+void wall_with_a_door(std::initializer_list<formation::OccupancyMap*> maps, double door_m, double door_centre_y_m) {
+  for (formation::OccupancyMap* map : maps) {
+    const formation::GridGeometry& g = map->geometry;
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) {
+        const Eigen::Vector2d p = g.centre_of({x, y});
+        if (p.x() > 12.0 && p.x() < 12.0 + 2.0 * g.resolution_m && std::abs(p.y() - door_centre_y_m) > 0.5 * door_m) {
+          map->cells[g.linear({x, y})] = formation::CellOccupancy::kOccupied;
+        }
+      }
+    }
+  }
+}
+
 // A leader whose map closes the corridor, but for a gap narrower than its planner's
 // inflation, stops at once, and the run says where the way is closed and how wide it is.
 TEST(HarnessRun, AGoalBeyondAClosedGapIsDiagnosedInTheMetrics) {
   Scenario scenario = load_scenario(kDefault);
-  formation::OccupancyMap& map = scenario.leader_map;
-  const formation::GridGeometry& g = map.geometry;
-  // A wall across the corridor at x = 12 m, two cells thick, with a 0.6 m gap at y = 0.
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const Eigen::Vector2d p = g.centre_of({x, y});
-      if (p.x() > 12.0 && p.x() < 12.0 + 2.0 * g.resolution_m && std::abs(p.y()) > 0.3) {
-        map.cells[g.linear({x, y})] = formation::CellOccupancy::kOccupied;
-      }
-    }
-  }
+  const formation::GridGeometry& g = scenario.leader_map.geometry;
+  // On the leader's map alone, a 0.6 m gap at y = 0.
+  wall_with_a_door({&scenario.leader_map}, 0.6, 0.0);
   const RunResult r = run_scenario(scenario);
   EXPECT_EQ(r.leader_status, formation::AttractionStatus::kGoalUnreachable);
   ASSERT_TRUE(r.leader_blockage);
@@ -136,27 +145,11 @@ TEST(HarnessRun, AGoalBeyondAClosedGapIsDiagnosedInTheMetrics) {
   EXPECT_NE(json.find("the way is closed by a gap"), std::string::npos) << json;
 }
 
-// A cross wall at x = 12 m, two cells thick, on both the world and the leader's map, with
-// one door of `door_m` centred at y = `door_centre_y_m`.
-void wall_with_a_door(Scenario* scenario, double door_m, double door_centre_y_m) {
-  for (formation::OccupancyMap* map : {&scenario->world_map, &scenario->leader_map}) {
-    const formation::GridGeometry& g = map->geometry;
-    for (int y = 0; y < g.height; ++y) {
-      for (int x = 0; x < g.width; ++x) {
-        const Eigen::Vector2d p = g.centre_of({x, y});
-        if (p.x() > 12.0 && p.x() < 12.0 + 2.0 * g.resolution_m && std::abs(p.y() - door_centre_y_m) > 0.5 * door_m) {
-          map->cells[g.linear({x, y})] = formation::CellOccupancy::kOccupied;
-        }
-      }
-    }
-  }
-}
-
 // The leader plans through any gap its footprint fits through with the planner's margin
 // (a Pioneer 0.50 m wide, a 0.9 m door), and the column passes it without a contact.
 TEST(HarnessRun, AColumnPassesANineDecimetreDoor) {
   Scenario scenario = load_scenario(kDefault);
-  wall_with_a_door(&scenario, 0.9, 0.3);
+  wall_with_a_door({&scenario.world_map, &scenario.leader_map}, 0.9, 0.3);
   scenario.formation = formation::testing::two_robot_column();
   const RunResult r = run_scenario(scenario);
   ASSERT_TRUE(r.verified);
@@ -168,7 +161,7 @@ TEST(HarnessRun, AColumnPassesANineDecimetreDoor) {
 // A gap narrower than the footprint stays closed to the planner.
 TEST(HarnessRun, AGapNarrowerThanTheFootprintStaysClosed) {
   Scenario scenario = load_scenario(kDefault);
-  wall_with_a_door(&scenario, 0.45, 0.3);
+  wall_with_a_door({&scenario.world_map, &scenario.leader_map}, 0.45, 0.3);
   ASSERT_LT(0.45, scenario.formation.robot.footprint.width_m);
   const RunResult r = run_scenario(scenario);
   EXPECT_EQ(r.leader_status, formation::AttractionStatus::kGoalUnreachable);

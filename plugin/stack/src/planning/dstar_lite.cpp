@@ -55,7 +55,7 @@ DStarLite::Neighbourhood DStarLite::neighbourhood(const CellIndex& centre) const
     around.inside[k] = window_.contains(c);
     around.blocked[k] = around.inside[k] && map_.blocked(c);
     // In integers, so that equal paths cost exactly the same whatever the order of sums.
-    if (around.inside[k] && !around.blocked[k]) around.milli_cost[k] = std::llround(1000.0 * map_.cost(c));
+    if (around.inside[k] && !around.blocked[k]) around.milli_cost[k] = map_.milli_cost(c);
   }
   return around;
 }

@@ -42,6 +42,8 @@ InflationField::InflationField(const InflationProfile& profile, double resolutio
   for (std::size_t b = 1; b < band_count_; ++b) {
     if (std::isfinite(band_nearest_m[b])) band_cost_[b] = std::max(1.0, profile.cost_at(band_nearest_m[b]));
   }
+  band_milli_cost_.assign(band_cost_.size(), 0);
+  for (std::size_t b = 1; b < band_cost_.size(); ++b) band_milli_cost_[b] = std::llround(1000.0 * band_cost_[b]);
   counts_.assign(slot_count * band_count_, 0);
   nearest_band_.assign(slot_count, static_cast<std::uint8_t>(band_count_));
 }

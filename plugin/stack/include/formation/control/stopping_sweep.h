@@ -28,9 +28,9 @@ class StoppingSweep {
   /// along the footprint's axes. A point closer than the margin already counts from the
   /// clearance it has now, less a millimetre (the way may not come closer), and a point
   /// under the footprint already leaves the answer to the other limits: true.
-  /// `velocity` is the base's velocity now, `previous` the command it follows until
-  /// `command` takes over, at 0 or at `latency_s` [s] (>= 0) (both are checked), and
-  /// `command` the one it follows until `latency_s` + `hold_s` [s] (`hold_s` > 0).
+  /// `velocity` is the base's velocity now and `previous` the command it follows until
+  /// `command` takes over, at 0 or at `latency_s` [s] (>= 0): both are checked. `command`
+  /// then holds until `latency_s` + `hold_s` [s] (`hold_s` > 0).
   bool clear(const std::vector<Eigen::Vector2d>& points_robot_m, const VelocityCommand& velocity,
              const VelocityCommand& previous, const VelocityCommand& command, double latency_s, double hold_s,
              double margin_m) const;

@@ -47,6 +47,8 @@ class InflationField {
   bool blocked(std::size_t slot) const { return nearest_band_[slot] == 0; }
   /// Cost per metre crossed of the cell in `slot`: +inf when blocked, >= 1 otherwise.
   double cost(std::size_t slot) const { return band_cost_[nearest_band_[slot]]; }
+  /// The same in thousandths, rounded (0 when blocked): integer path costs sum exactly.
+  std::int64_t milli_cost(std::size_t slot) const { return band_milli_cost_[nearest_band_[slot]]; }
   /// Counts slot `slot`, holding cell `c`, from scratch: the obstacle cells of its disk
   /// for which `occupied(cell)` holds (a rolling window's cell that entered beside
   /// obstacles that stayed).
@@ -72,6 +74,7 @@ class InflationField {
 
   std::vector<Offset> disk_;
   std::vector<double> band_cost_;  // per band, and one more for "no obstacle near": 1
+  std::vector<std::int64_t> band_milli_cost_;
   std::size_t band_count_;
   std::vector<std::uint16_t> counts_;
   std::vector<std::uint8_t> nearest_band_;  // band_count_ when no obstacle is near

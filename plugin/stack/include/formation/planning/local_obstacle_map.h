@@ -24,6 +24,8 @@ class LocalObstacleMap {
   }
   /// Cost per metre crossed of a world cell inside the window: +inf when blocked, >= 1.
   double cost(const CellIndex& world_cell) const { return field_.cost(window_.slot(world_cell)); }
+  /// The same in thousandths, rounded (InflationField::milli_cost).
+  std::int64_t milli_cost(const CellIndex& world_cell) const { return field_.milli_cost(window_.slot(world_cell)); }
   bool occupied(const CellIndex& world_cell) const {
     return window_.contains(world_cell) && occupied_[window_.slot(world_cell)] != 0;
   }

@@ -27,6 +27,12 @@ struct PlannerInflationOptions {
     const double lethal_m = footprint.inscribed_radius_m() + lethal_margin_m;
     return {lethal_m, std::max(lethal_m, cost_radius_m), cost_scale, cost_decay_per_m};
   }
+  /// These defaults with no cost beyond the lethal radius.
+  static PlannerInflationOptions blocking_only() {
+    PlannerInflationOptions options;
+    options.cost_scale = 0.0;
+    return options;
+  }
 };
 
 /// Parameters of the leader's planner-reactor (paper, section III-B).
@@ -51,7 +57,7 @@ struct PlannerReactorOptions {
   /// Local level (D* Lite): blocked as the global level, with no cost beyond by default: on
   /// its 0.05 m cells the cost's disk is seven times the lethal one, and it bought nothing
   /// measurable (docs/decisions.md, "Planner inflation").
-  PlannerInflationOptions local_inflation{0.05, 0.8, 0.0, 6.0};
+  PlannerInflationOptions local_inflation = PlannerInflationOptions::blocking_only();
   /// The window re-centres on the leader when it has drifted this far from its centre [m].
   double recentre_distance_m = 1.0;
   /// The local goal is where the global path leaves the window shrunk by this margin [m];
