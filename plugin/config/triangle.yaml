@@ -80,10 +80,9 @@ controller:
       stop_margin_m: 0.15
       teammate_position_sigmas: 3.0  # a teammate's zone's margin: at least this many sigma of the two estimates' error
       return_memory_s: 3.0           # returns out of the laser's view count for this long
-    give_way:              # a follower slows while an earlier-listed follower is beside it
+    give_way:              # a follower slows while one with the right of way is beside it
       enabled: true
-      ahead_m: 0.8
-      behind_m: 0.6
+      along_m: 0.8
       side_m: 1.5
       speed_mps: 0.05
     stall_relief:          # a follower held in place is pushed only across by walls it is past

@@ -380,6 +380,10 @@ TEST(LoadFormationConfigRejects, KeysOfTheEarlierFormatNameTheirNewPlace) {
   expect_rejected(with("controller: {scan_timeout_s: 0.2}\n"), {"controller.inputs.scan_timeout_s"});
   expect_rejected(with("planner: {global_inflation_radius_m: 0.45}\n"),
                   {"planner.global_inflation_radius_m", "planner.global_inflation.lethal_margin_m"});
+  expect_rejected(with("controller: {governor: {give_way: {behind_m: 0.6}}}\n"),
+                  {"controller.governor.give_way.behind_m", "the follower behind gives way"});
+  expect_rejected(with("controller: {governor: {give_way: {ahead_m: 0.8}}}\n"),
+                  {"controller.governor.give_way.ahead_m", "controller.governor.give_way.along_m"});
 }
 
 }  // namespace

@@ -211,8 +211,9 @@ TEST(FormationController, AFollowerPulledBackwardDoesNotReverseUnlessAllowed) {
 }
 
 // 'right' (listed after 'left') pulled forward at the link bound: it holds back to the
-// give-way speed while 'left' is beside it, and not in the rest shape (1.8 m apart).
-TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
+// give-way speed while 'left' is beside it and nearer the leader, and not in the rest shape
+// (1.8 m apart), nor when 'left' is well ahead or 'right' itself is the nearer.
+TEST(GiveWay, AFollowerHoldsBackWhileOneWithTheRightOfWayIsBesideIt) {
   const FormationConfig config = triangle_config();
   const LaserScan scan = empty_scan(0.0);
   const auto fastest_of_right = [&](const Eigen::Vector2d& left_offset_from_right) {
@@ -236,6 +237,9 @@ TEST(GiveWay, AFollowerHoldsBackWhileAnEarlierFollowerIsBesideIt) {
   EXPECT_GT(rest_width.first, 0.2);
   const auto well_ahead = fastest_of_right({1.5, 0.5});
   EXPECT_FALSE(well_ahead.second);
+  const auto left_behind = fastest_of_right({-0.5, 1.0});  // 'right' 0.4 m nearer the leader
+  EXPECT_FALSE(left_behind.second);
+  EXPECT_GT(left_behind.first, config.controller.governor.give_way.speed_mps);
 }
 
 // 'right' 1 m ahead of the leader (pulled back, it may not reverse: it stays), a wall

@@ -2,6 +2,7 @@
 // BrakingLimit through the one robot model) and RobotCycle, the per-robot cycle every caller runs.
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -93,29 +94,120 @@ TEST(GiveWay, BesideIsJudgedAlongTheLeadersHeadingWhenTheLeaderIsFresh) {
   team[2]->T_world_robot = Pose2{{-1.2, -0.5}, M_PI / 2.0};
   team[1]->T_world_robot = Pose2{{-1.2, 0.5}, 0.0};
   const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
-  const GiveWay give_way(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
+  GiveWay give_way(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
                         config.robot.footprint);
   ControlDiagnostics diag;
 
   InputCheck inputs(config.formation, 2, config.controller.inputs);
   ASSERT_EQ(inputs.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
-  EXPECT_TRUE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+  EXPECT_TRUE(give_way.yields_to_teammate(input_for(2, team, &scan, 0.0), inputs));
 
   // The leader stale (dropped links): along its own heading follower 1 is 1.0 m ahead.
   config.controller.inputs.stale_teammate_policy = StaleTeammatePolicy::kDropLinks;
   team[0]->stamp_s = -10.0;
   InputCheck without_leader(config.formation, 2, config.controller.inputs);
   ASSERT_EQ(without_leader.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
-  EXPECT_FALSE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), without_leader));
+  EXPECT_FALSE(give_way.yields_to_teammate(input_for(2, team, &scan, 0.0), without_leader));
 
-  // Follower 1 never gives way to follower 2, listed after it; nor does anyone with it off.
+  // Level with it, follower 1 does not give way to follower 2, listed after it; nor does
+  // anyone with giving way off.
   InputCheck first(config.formation, 1, config.controller.inputs);
   ASSERT_EQ(first.check(input_for(1, team, &scan, 0.0), &diag), std::nullopt);
   EXPECT_FALSE(GiveWay(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 1, config.robot.footprint)
-                   .beside_earlier_follower(input_for(1, team, &scan, 0.0), first));
+                   .yields_to_teammate(input_for(1, team, &scan, 0.0), first));
   GiveWayOptions off = config.controller.governor.give_way;
   off.enabled = false;
-  EXPECT_FALSE(GiveWay(off, config.formation, config.shape_offsets_leader_m, 2, config.robot.footprint).beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+  EXPECT_FALSE(GiveWay(off, config.formation, config.shape_offsets_leader_m, 2, config.robot.footprint)
+                   .yields_to_teammate(input_for(2, team, &scan, 0.0), inputs));
+}
+
+// The right of way: the follower nearer the leader by more than half a footprint's length
+// (0.255 m) goes first, whatever the listing; nearer level, the one listed first. A leader
+// turning on the spot changes neither.
+TEST(GiveWay, TheFollowerNearerTheLeaderHasTheRightOfWay) {
+  const FormationConfig config = triangle();
+  const auto yields = [&](RobotIndex self, const std::vector<std::optional<RobotState>>& team) {
+    const LaserScan scan = scan_of(harness::SegmentWorld({}), team[self]->T_world_robot, 0.0);
+    InputCheck inputs(config.formation, self, config.controller.inputs);
+    ControlDiagnostics diag;
+    EXPECT_EQ(inputs.check(input_for(self, team, &scan, 0.0), &diag), std::nullopt);
+    return GiveWay(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, self,
+                   config.robot.footprint)
+        .yields_to_teammate(input_for(self, team, &scan, 0.0), inputs);
+  };
+  auto team = team_at_rest(config, Pose2{}, 0.0);
+  team[1]->T_world_robot.translation_m = {-1.5, 0.45};
+  team[2]->T_world_robot.translation_m = {-1.1, -0.45};  // 'right', listed last, 0.37 m nearer
+  EXPECT_TRUE(yields(1, team));
+  EXPECT_FALSE(yields(2, team));
+  team[0]->T_world_robot.heading_rad = 0.6;  // the leader swung: 'left' is ahead along its heading
+  EXPECT_TRUE(yields(1, team));
+  EXPECT_FALSE(yields(2, team));
+  team[2]->T_world_robot.translation_m = {-1.3, -0.45};  // 0.17 m nearer: level
+  EXPECT_FALSE(yields(1, team));
+  EXPECT_TRUE(yields(2, team));
+}
+
+// Drawing apart sideways, the pair is taking its shape back and the follower behind does
+// not start to give way; once giving way, it stops only when they draw apart faster than it
+// may drive while giving way (0.05 m/s).
+TEST(GiveWay, APairDrawingApartSidewaysIsTakingItsShapeBack) {
+  const FormationConfig config = triangle();
+  GiveWay right(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
+                config.robot.footprint);
+  const auto yields = [&](const std::vector<std::optional<RobotState>>& team) {
+    const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
+    InputCheck inputs(config.formation, 2, config.controller.inputs);
+    ControlDiagnostics diag;
+    EXPECT_EQ(inputs.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
+    return right.yields_to_teammate(input_for(2, team, &scan, 0.0), inputs);
+  };
+  auto team = team_at_rest(config, Pose2{}, 0.0);
+  team[1]->T_world_robot.translation_m = {-1.1, 0.5};
+  team[2]->T_world_robot = Pose2{{-1.5, -0.5}, -0.5};  // 0.4 m farther from the leader,
+  team[2]->linear_velocity_mps = 0.1;                   // veering away from 'left' at 0.048 m/s
+  EXPECT_FALSE(yields(team));
+  team[2]->linear_velocity_mps = 0.0;
+  EXPECT_TRUE(yields(team));
+  team[2]->linear_velocity_mps = 0.1;
+  EXPECT_TRUE(yields(team));  // a wobble: it keeps giving way
+  team[2]->linear_velocity_mps = 0.3;  // 0.14 m/s apart
+  EXPECT_FALSE(yields(team));
+  team[2]->linear_velocity_mps = 0.0;
+  EXPECT_TRUE(yields(team));
+  team[2]->T_world_robot.translation_m = {-1.5, -1.2};  // 1.7 m apart: out of the box
+  EXPECT_FALSE(yields(team));
+}
+
+// A pair beside each other always agrees: exactly one of the two gives way, over random
+// placements inside each other's box and out of it (a property of the rule, for any listing).
+TEST(GiveWay, OfTwoFollowersBesideEachOtherExactlyOneGivesWay) {
+  const FormationConfig config = triangle();
+  const GiveWayOptions& options = config.controller.governor.give_way;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> along(-1.2, 1.2), across(-2.0, 2.0), heading(-M_PI, M_PI);
+  int beside = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    auto team = team_at_rest(config, Pose2{{0.0, 0.0}, heading(random)}, 0.0);
+    const Pose2 frame{{along(random) - 1.5, 0.0}, team[0]->T_world_robot.heading_rad};
+    team[1]->T_world_robot = Pose2{frame.transform_point({0.0, across(random)}), heading(random)};
+    team[2]->T_world_robot = Pose2{frame.transform_point({along(random), across(random)}), heading(random)};
+    const Eigen::Vector2d q =
+        frame.rotate_to_child(team[2]->T_world_robot.translation_m - team[1]->T_world_robot.translation_m);
+    int yielding = 0;
+    for (RobotIndex self : {RobotIndex{1}, RobotIndex{2}}) {
+      const LaserScan scan = scan_of(harness::SegmentWorld({}), team[self]->T_world_robot, 0.0);
+      InputCheck inputs(config.formation, self, config.controller.inputs);
+      ControlDiagnostics diag;
+      ASSERT_EQ(inputs.check(input_for(self, team, &scan, 0.0), &diag), std::nullopt);
+      yielding += GiveWay(options, config.formation, config.shape_offsets_leader_m, self, config.robot.footprint)
+                      .yields_to_teammate(input_for(self, team, &scan, 0.0), inputs);
+    }
+    const bool in_box = std::abs(q.x()) < options.along_m && std::abs(q.y()) < options.side_m;
+    beside += in_box;
+    EXPECT_EQ(yielding, in_box ? 1 : 0) << trial << ": q " << q.transpose();
+  }
+  EXPECT_GT(beside, 100);
 }
 
 // A compact line: followers 1.0 m apart at rest do not give way to each other (they would
@@ -129,7 +221,7 @@ formation:
   shape: {leader: [0.0, 0.0], a: [0.0, 1.0], b: [0.0, 2.0]}
   links: [{robots: [leader, a]}, {robots: [leader, b]}, {robots: [a, b], kind: linear}]
 )", "line.yaml");
-  const GiveWay give_way(line.controller.governor.give_way, line.formation, line.shape_offsets_leader_m, 2,
+  GiveWay give_way(line.controller.governor.give_way, line.formation, line.shape_offsets_leader_m, 2,
                          line.robot.footprint);
   EXPECT_DOUBLE_EQ(give_way.side_of(1), 1.0 - 0.25);
   auto team = team_at_rest(line, Pose2{}, 0.0);
@@ -137,9 +229,9 @@ formation:
   InputCheck inputs(line.formation, 2, line.controller.inputs);
   ControlDiagnostics diag;
   ASSERT_EQ(inputs.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
-  EXPECT_FALSE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));  // at rest
+  EXPECT_FALSE(give_way.yields_to_teammate(input_for(2, team, &scan, 0.0), inputs));  // at rest
   team[2]->T_world_robot.translation_m.y() = 1.7;  // squeezed to 0.7 m
-  EXPECT_TRUE(give_way.beside_earlier_follower(input_for(2, team, &scan, 0.0), inputs));
+  EXPECT_TRUE(give_way.yields_to_teammate(input_for(2, team, &scan, 0.0), inputs));
 
   const FormationConfig config = triangle();
   EXPECT_DOUBLE_EQ(GiveWay(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,

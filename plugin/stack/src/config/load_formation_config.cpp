@@ -318,8 +318,7 @@ void read_governor(const Context& ctx, const YAML::Node& node, SafetyGovernorOpt
   MapReader w(ctx, r.child("give_way"), "controller.governor.give_way");
   GiveWayOptions& give_way = g->give_way;
   give_way.enabled = w.boolean("enabled", give_way.enabled);
-  give_way.ahead_m = w.real("ahead_m", give_way.ahead_m, positive());
-  give_way.behind_m = w.real("behind_m", give_way.behind_m, non_negative());
+  give_way.along_m = w.real("along_m", give_way.along_m, positive());
   give_way.side_m = w.real("side_m", give_way.side_m, positive());
   give_way.speed_mps = w.real("speed_mps", give_way.speed_mps, non_negative());
   w.finish();
@@ -423,8 +422,12 @@ void refuse_moved_keys(const Context& ctx, const YAML::Node& root) {
       {"controller.teammate_position_sigmas", "controller.governor.braking_limit.teammate_position_sigmas"},
       {"controller.return_memory_s", "controller.governor.braking_limit.return_memory_s"},
       {"controller.give_way", "controller.governor.give_way.enabled"},
-      {"controller.give_way_ahead_m", "controller.governor.give_way.ahead_m"},
-      {"controller.give_way_behind_m", "controller.governor.give_way.behind_m"},
+      {"controller.give_way_ahead_m", "controller.governor.give_way.along_m (as far ahead as behind)"},
+      {"controller.governor.give_way.ahead_m", "controller.governor.give_way.along_m (as far ahead as behind)"},
+      {"controller.give_way_behind_m", "robot.footprint (the follower behind gives way; level within half the "
+                                       "footprint's length, the one listed later)"},
+      {"controller.governor.give_way.behind_m", "robot.footprint (the follower behind gives way; level within half "
+                                                "the footprint's length, the one listed later)"},
       {"controller.give_way_side_m", "controller.governor.give_way.side_m"},
       {"controller.give_way_speed_mps", "controller.governor.give_way.speed_mps"},
       {"controller.stall_relief", "controller.governor.stall_relief.enabled"},

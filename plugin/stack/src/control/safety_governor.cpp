@@ -35,7 +35,7 @@ void SafetyGovernor::assess(const ControlInput& input, const InputCheck& inputs,
   const StallReliefOptions& stall = options_.stall_relief;
   // The own track is read only by a back-off.
   if (stall.enabled && stall.back_off) own_track_.record(frame.T_memory_robot);
-  giving_way_ = give_way_.beside_earlier_follower(input, inputs);
+  giving_way_ = give_way_.yields_to_teammate(input, inputs);
   stall_ = stall.enabled ? stall_relief_.update(input.now_s, input.own.T_world_robot.translation_m, giving_way_)
                          : StallResponse::kNone;
   diag->giving_way = giving_way_;

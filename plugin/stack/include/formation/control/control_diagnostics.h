@@ -61,7 +61,7 @@ struct ControlDiagnostics {
   /// frame, and how many returns it held after this cycle's scan.
   bool memory_in_odometry_frame = false;
   std::size_t remembered_returns = 0;
-  /// A follower listed before this one was beside it, so it held back (followers).
+  /// A follower with the right of way was beside this one, so it held back (followers).
   bool giving_way = false;
   /// The follower was stalled and is relieved (StallRelief).
   bool stall_relief = false;

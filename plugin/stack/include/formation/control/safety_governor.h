@@ -21,7 +21,7 @@ struct SafetyGovernorOptions {
 ///
 /// - BrakingLimit: speed and turn caps that let the footprint stop short of every return,
 ///   remembered return and teammate's zone.
-/// - GiveWay: a follower beside an earlier-listed one holds back.
+/// - GiveWay: a follower beside one with the right of way holds back.
 /// - StallRelief: a follower held in place is relieved (walls it is past push it only
 ///   across), or, stalled while giving way, backs straight off over its own track (OwnTrack)
 ///   as far as the braking limit's points behind it allow.
