@@ -36,6 +36,17 @@ LaserScan scan_of(const harness::SegmentWorld& world, const Pose2& T_world_robot
   return world.scan(T_world_robot, laser, stamp_s);
 }
 
+// Whether follower `self` gives way this cycle, by `give_way`, with `team` as its input
+// at t = 0 s (the inputs checked first, as the controller does).
+bool gives_way(GiveWay* give_way, const FormationConfig& config, RobotIndex self,
+               const std::vector<std::optional<RobotState>>& team) {
+  const LaserScan scan = scan_of(harness::SegmentWorld({}), team[self]->T_world_robot, 0.0);
+  InputCheck inputs(config.formation, self, config.controller.inputs);
+  ControlDiagnostics diag;
+  EXPECT_EQ(inputs.check(input_for(self, team, &scan, 0.0), &diag), std::nullopt);
+  return give_way->yields_to_teammate(input_for(self, team, &scan, 0.0), inputs);
+}
+
 TEST(InputCheck, FreshLinkedTeammatesBecomeTheStructuresEndpoints) {
   FormationConfig config = triangle();
   auto team = team_at_rest(config, Pose2{}, 5.0);
@@ -95,7 +106,7 @@ TEST(GiveWay, BesideIsJudgedAlongTheLeadersHeadingWhenTheLeaderIsFresh) {
   team[1]->T_world_robot = Pose2{{-1.2, 0.5}, 0.0};
   const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
   GiveWay give_way(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
-                        config.robot.footprint);
+                   config.robot.footprint);
   ControlDiagnostics diag;
 
   InputCheck inputs(config.formation, 2, config.controller.inputs);
@@ -127,13 +138,9 @@ TEST(GiveWay, BesideIsJudgedAlongTheLeadersHeadingWhenTheLeaderIsFresh) {
 TEST(GiveWay, TheFollowerNearerTheLeaderHasTheRightOfWay) {
   const FormationConfig config = triangle();
   const auto yields = [&](RobotIndex self, const std::vector<std::optional<RobotState>>& team) {
-    const LaserScan scan = scan_of(harness::SegmentWorld({}), team[self]->T_world_robot, 0.0);
-    InputCheck inputs(config.formation, self, config.controller.inputs);
-    ControlDiagnostics diag;
-    EXPECT_EQ(inputs.check(input_for(self, team, &scan, 0.0), &diag), std::nullopt);
-    return GiveWay(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, self,
-                   config.robot.footprint)
-        .yields_to_teammate(input_for(self, team, &scan, 0.0), inputs);
+    GiveWay give_way(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, self,
+                     config.robot.footprint);
+    return gives_way(&give_way, config, self, team);
   };
   auto team = team_at_rest(config, Pose2{}, 0.0);
   team[1]->T_world_robot.translation_m = {-1.5, 0.45};
@@ -156,11 +163,7 @@ TEST(GiveWay, APairDrawingApartSidewaysIsTakingItsShapeBack) {
   GiveWay right(config.controller.governor.give_way, config.formation, config.shape_offsets_leader_m, 2,
                 config.robot.footprint);
   const auto yields = [&](const std::vector<std::optional<RobotState>>& team) {
-    const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);
-    InputCheck inputs(config.formation, 2, config.controller.inputs);
-    ControlDiagnostics diag;
-    EXPECT_EQ(inputs.check(input_for(2, team, &scan, 0.0), &diag), std::nullopt);
-    return right.yields_to_teammate(input_for(2, team, &scan, 0.0), inputs);
+    return gives_way(&right, config, 2, team);
   };
   auto team = team_at_rest(config, Pose2{}, 0.0);
   team[1]->T_world_robot.translation_m = {-1.1, 0.5};
@@ -196,12 +199,8 @@ TEST(GiveWay, OfTwoFollowersBesideEachOtherExactlyOneGivesWay) {
         frame.rotate_to_child(team[2]->T_world_robot.translation_m - team[1]->T_world_robot.translation_m);
     int yielding = 0;
     for (RobotIndex self : {RobotIndex{1}, RobotIndex{2}}) {
-      const LaserScan scan = scan_of(harness::SegmentWorld({}), team[self]->T_world_robot, 0.0);
-      InputCheck inputs(config.formation, self, config.controller.inputs);
-      ControlDiagnostics diag;
-      ASSERT_EQ(inputs.check(input_for(self, team, &scan, 0.0), &diag), std::nullopt);
-      yielding += GiveWay(options, config.formation, config.shape_offsets_leader_m, self, config.robot.footprint)
-                      .yields_to_teammate(input_for(self, team, &scan, 0.0), inputs);
+      GiveWay give_way(options, config.formation, config.shape_offsets_leader_m, self, config.robot.footprint);
+      yielding += gives_way(&give_way, config, self, team);
     }
     const bool in_box = std::abs(q.x()) < options.along_m && std::abs(q.y()) < options.side_m;
     beside += in_box;
@@ -222,7 +221,7 @@ formation:
   links: [{robots: [leader, a]}, {robots: [leader, b]}, {robots: [a, b], kind: linear}]
 )", "line.yaml");
   GiveWay give_way(line.controller.governor.give_way, line.formation, line.shape_offsets_leader_m, 2,
-                         line.robot.footprint);
+                   line.robot.footprint);
   EXPECT_DOUBLE_EQ(give_way.side_of(1), 1.0 - 0.25);
   auto team = team_at_rest(line, Pose2{}, 0.0);
   const LaserScan scan = scan_of(harness::SegmentWorld({}), team[2]->T_world_robot, 0.0);

@@ -408,6 +408,10 @@ void read_planner(const Context& ctx, const YAML::Node& node, const RobotModel& 
 // Keys of earlier versions of the format, and where they live now: a config written for
 // one is refused with the new place named rather than as an unknown key.
 void refuse_moved_keys(const Context& ctx, const YAML::Node& root) {
+  static constexpr const char* kGiveWayAlong = "controller.governor.give_way.along_m (as far ahead as behind)";
+  static constexpr const char* kGiveWayBehind =
+      "robot.footprint (the follower behind gives way; level within half the footprint's length, the one listed "
+      "later)";
   static const std::pair<const char*, const char*> kMoved[] = {
       {"motion_model", "robot.dynamics"},
       {"motion_limits", "robot.limits"},
@@ -422,12 +426,10 @@ void refuse_moved_keys(const Context& ctx, const YAML::Node& root) {
       {"controller.teammate_position_sigmas", "controller.governor.braking_limit.teammate_position_sigmas"},
       {"controller.return_memory_s", "controller.governor.braking_limit.return_memory_s"},
       {"controller.give_way", "controller.governor.give_way.enabled"},
-      {"controller.give_way_ahead_m", "controller.governor.give_way.along_m (as far ahead as behind)"},
-      {"controller.governor.give_way.ahead_m", "controller.governor.give_way.along_m (as far ahead as behind)"},
-      {"controller.give_way_behind_m", "robot.footprint (the follower behind gives way; level within half the "
-                                       "footprint's length, the one listed later)"},
-      {"controller.governor.give_way.behind_m", "robot.footprint (the follower behind gives way; level within half "
-                                                "the footprint's length, the one listed later)"},
+      {"controller.give_way_ahead_m", kGiveWayAlong},
+      {"controller.governor.give_way.ahead_m", kGiveWayAlong},
+      {"controller.give_way_behind_m", kGiveWayBehind},
+      {"controller.governor.give_way.behind_m", kGiveWayBehind},
       {"controller.give_way_side_m", "controller.governor.give_way.side_m"},
       {"controller.give_way_speed_mps", "controller.governor.give_way.speed_mps"},
       {"controller.stall_relief", "controller.governor.stall_relief.enabled"},

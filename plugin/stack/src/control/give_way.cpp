@@ -36,6 +36,7 @@ bool GiveWay::yields_to_teammate(const ControlInput& input, const InputCheck& in
   const auto to_leader_m = [&](const Eigen::Vector2d& p_world_m) {
     return (input.team[leader_]->T_world_robot.translation_m - p_world_m).norm();
   };
+  const double own_to_leader_m = leader_fresh ? to_leader_m(input.own.T_world_robot.translation_m) : 0.0;
   bool yields = false;
   for (RobotIndex k = 0; k < side_m_.size(); ++k) {
     const bool was_yielding = yielding_to_[k];
@@ -46,7 +47,7 @@ bool GiveWay::yields_to_teammate(const ControlInput& input, const InputCheck& in
     if (std::abs(q.y()) >= side_m_[k] || std::abs(q.x()) >= options_.along_m) continue;
     // How far k is ahead of this follower: nearer the leader, which a leader turning on the
     // spot does not change; along its own heading without a fresh leader.
-    const double lead_m = leader_fresh ? to_leader_m(input.own.T_world_robot.translation_m) - to_leader_m(p_k) : q.x();
+    const double lead_m = leader_fresh ? own_to_leader_m - to_leader_m(p_k) : q.x();
     const bool right_of_way = lead_m > level_m_ || (std::abs(lead_m) <= level_m_ && k < self_);
     if (!right_of_way) continue;
     // A pair drawing apart sideways is taking its shape back, not squeezing into one gap: a
