@@ -338,6 +338,38 @@ TEST(StallRelief, AFollowerStalledWhileGivingWayBacksOffOverItsOwnTrack) {
   }
 }
 
+// 'right' comes in along a right-hand arc of 0.5 m radius, 2 cm a cycle, to the origin,
+// heading along x, and waits there giving way to 'left' 1 m beside it. Straight back its
+// rear would leave the ground its footprint covered at once; back along the arc through
+// where it was half a metre ago (the arc it came along) it has room. So it backs off along
+// that arc: its yaw rate is the arc's curvature times its reverse speed. (Each cycle's
+// pose is kept, 2.3 degrees from the last, and the way back is looked at on them: between
+// kept poses, an arc's outer corners pass a few millimetres outside both.)
+TEST(StallRelief, AFollowerThatCameAlongAnArcBacksOffAlongIt) {
+  const FormationConfig config = triangle_config();
+  constexpr double kRadius_m = 0.5;
+  auto team = team_at_rest(config, Pose2{{1.2, 0.9}, 0.0}, 0.0);
+  FormationController controller(config, 2);
+  std::optional<ControlOutput> backing;
+  for (int k = 0; k < 300; ++k) {
+    const double now = 0.1 * k;
+    const double a = std::min(0.0, -1.2 + 0.02 * k / kRadius_m);  // from -1.2 rad to 0
+    team[2]->T_world_robot = Pose2{{kRadius_m * std::sin(a), kRadius_m * (std::cos(a) - 1.0)}, -a};
+    team[1]->T_world_robot = Pose2{{0.0, 1.0}, 0.0};
+    for (auto& state : team) state->stamp_s = now;
+    const LaserScan scan = empty_scan(now);
+    ControlOutput out;
+    controller.step(input_for(2, team, &scan, now), &out);
+    if (out.diagnostics.stall_back_off) backing = out;
+  }
+  ASSERT_TRUE(backing.has_value());  // nothing ends it: 'right' is not moved here
+  const ControlDiagnostics& d = backing->diagnostics;
+  EXPECT_NEAR(d.back_off_curvature_per_m, -1.0 / kRadius_m, 0.02);
+  EXPECT_GT(d.back_off_room_m, 0.3);
+  EXPECT_DOUBLE_EQ(backing->command.linear_mps, -config.controller.governor.stall_relief.back_off_speed_mps);
+  EXPECT_NEAR(backing->command.angular_radps, d.back_off_curvature_per_m * backing->command.linear_mps, 1e-12);
+}
+
 // Beside is judged along the leader's heading: 'right' turned 40 degrees towards 'left',
 // which is 0.3 m ahead and 1.0 m to the side along the leader's way, has it 0.87 m ahead
 // in its own frame, but still gives way.

@@ -143,21 +143,34 @@ TEST(MotionGenerator, BackUpStopsTurningThenReachesTheAskedReverseSpeedStraight)
   limits.max_reverse_mps = 0.0;
   MotionGenerator generator(MotionModelParameters{}, limits);
   generator.reset({0.0, 0.5});
-  MotionStep step = generator.back_up(0.1, 0.1);
+  MotionStep step = generator.back_up(0.1, 0.0, 0.1);
   EXPECT_EQ(step.state.linear_mps, 0.0);
   EXPECT_NEAR(step.state.angular_radps, 0.5 - limits.max_angular_accel_radps2 * 0.1, 1e-12);
-  step = generator.back_up(0.1, 0.1);
-  step = generator.back_up(0.1, 0.1);
+  step = generator.back_up(0.1, 0.0, 0.1);
+  step = generator.back_up(0.1, 0.0, 0.1);
   EXPECT_EQ(step.state.angular_radps, 0.0);  // 0.5 rad/s at 2 rad/s^2 in 0.1 s steps
   EXPECT_EQ(step.state.linear_mps, 0.0);
-  step = generator.back_up(0.1, 0.1);
+  step = generator.back_up(0.1, 0.0, 0.1);
   EXPECT_NEAR(step.state.linear_mps, -0.05, 1e-12);  // 0.5 m/s^2 for 0.1 s
-  for (int k = 0; k < 10; ++k) step = generator.back_up(0.1, 0.1);
+  for (int k = 0; k < 10; ++k) step = generator.back_up(0.1, 0.0, 0.1);
   EXPECT_DOUBLE_EQ(step.command.linear_mps, -0.1);
   EXPECT_EQ(step.command.angular_radps, 0.0);
   // Forces take over again from there, with no reverse: a backward force stops it.
   step = generator.advance({-5.0, 0.0}, 0.1);
   EXPECT_EQ(step.state.linear_mps, 0.0);
+}
+
+// Backing up along an arc goes to the arc's reverse speed and yaw rate together: the yaw
+// rate is the curvature times the (negative) speed, whatever the turn it had.
+TEST(MotionGenerator, BackUpAlongAnArcReachesItsSpeedAndYawRate) {
+  MotionLimits limits;
+  limits.max_reverse_mps = 0.0;
+  MotionGenerator generator(MotionModelParameters{}, limits);
+  generator.reset({0.0, 0.5});
+  MotionStep step;
+  for (int k = 0; k < 20; ++k) step = generator.back_up(0.1, 2.0, 0.1);
+  EXPECT_DOUBLE_EQ(step.command.linear_mps, -0.1);
+  EXPECT_DOUBLE_EQ(step.command.angular_radps, -0.2);  // -0.1 m/s along 2 /m
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ void ControlDiagnostics::reset(double cycle_dt_s, bool leader, std::size_t retur
   stall_relief = false;
   stall_back_off = false;
   back_off_room_m = kInfinity;
+  back_off_curvature_per_m = 0.0;
 }
 
 }  // namespace formation

@@ -112,9 +112,9 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
 
   const double hold_s = command_hold_.hold_s();
   const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, hold_s, &diag);
-  if (const std::optional<double> back_off_mps =
-          governor_.back_off_speed_mps(input, frame, scan != nullptr, hold_s, &diag)) {
-    diag.motion = motion_.back_up(*back_off_mps, diag.dt_s);
+  if (const std::optional<SafetyGovernor::BackOff> back_off =
+          governor_.back_off(input, frame, scan != nullptr, hold_s, &diag)) {
+    diag.motion = motion_.back_up(back_off->speed_mps, back_off->curvature_per_m, diag.dt_s);
   } else {
     diag.motion = motion_.advance(diag.total_robot_N, diag.dt_s, caps);
   }

@@ -80,7 +80,8 @@ MotionStep MotionGenerator::preview(const Eigen::Vector2d& force_robot_N, double
 
 MotionStep MotionGenerator::brake(double dt_s) { return limit_and_emit({0.0, 0.0}, dt_s, limits_.max_reverse_mps); }
 
-MotionStep MotionGenerator::back_up(double speed_mps, double dt_s) {
+MotionStep MotionGenerator::back_up(double speed_mps, double curvature_per_m, double dt_s) {
+  if (curvature_per_m != 0.0) return limit_and_emit({-speed_mps, -speed_mps * curvature_per_m}, dt_s, speed_mps);
   // A turn still on would swing the robot off the line it backs along: it stops first.
   const double target_mps = state_.angular_radps == 0.0 ? -speed_mps : 0.0;
   return limit_and_emit({target_mps, 0.0}, dt_s, speed_mps);

@@ -87,9 +87,10 @@ class BrakingLimit {
                   const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s, double hold_s,
                   ControlDiagnostics* diag);
 
-  /// How far the robot can drive straight back, up to `reach_m`, before it comes within
-  /// the stop margin of a point the last limit() knew of [m], the margin taken off.
-  double free_distance_back_m(double reach_m);
+  /// How far the robot can drive back, up to `reach_m`, along the arc of `curvature_per_m`
+  /// [1/m] (as OwnTrack's; 0: straight) before it comes within the stop margin of a point
+  /// the last limit() knew of [m], the margin taken off.
+  double free_distance_back_m(double reach_m, double curvature_per_m);
 
   /// The memory's frame changed or jumped: forget the remembered returns.
   void forget() { recent_returns_.clear(); }

@@ -71,6 +71,8 @@ struct ControlDiagnostics {
   /// backing off).
   bool stall_back_off = false;
   double back_off_room_m = std::numeric_limits<double>::infinity();
+  /// The back-off's arc [1/m] (robot frame, as OwnTrack's; 0: straight back, or none).
+  double back_off_curvature_per_m = 0.0;
   MotionStep motion;
 
   /// Clears every field for a new cycle over `dt_s` [s], keeping the storage; the one

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <optional>
 
 #include "formation/common/pose2.h"
 #include "formation/control/free_arc.h"
@@ -29,14 +30,22 @@ class OwnTrack {
   /// Forgets every pose: the caller's frame has changed (another source, or a jump).
   void clear();
 
-  /// How far the robot at T_memory_robot can drive straight back with `footprint` (m,
-  /// robot frame centred) while its rear edge stays on a footprint recorded here or on
-  /// its own [m]: the largest multiple of `step_m` up to `horizon_m` for which the rear
-  /// edge, sampled at most 5 cm apart corners included, at every multiple of `step_m` up to it
-  /// lies on one. 0 when the first step already leaves the track. (A wall corner could
-  /// reach between two samples by at most a few millimetres.)
+  /// How far the robot at T_memory_robot can drive back with `footprint` (m, robot frame
+  /// centred) along the arc of `curvature_per_m` [1/m] (robot frame, > 0: the arc driven
+  /// forward would turn left) while its footprint stays on footprints recorded here or on
+  /// its own [m]: the largest multiple of `step_m` up to `horizon_m` for which, at every
+  /// multiple up to it, the footprint's outline, sampled at most 5 cm apart corners
+  /// included, lies on them. Straight back (curvature 0) the rear edge alone is looked at:
+  /// the rest of the outline stays on ground the rear edge or the footprint now covered.
+  /// 0 when the first step already leaves the track. (A wall corner could reach between
+  /// two samples by at most a few millimetres.)
   double free_distance_back_m(const Pose2& T_memory_robot, const Footprint& footprint, double horizon_m,
-                              double step_m) const;
+                              double step_m, double curvature_per_m = 0.0) const;
+
+  /// Where the robot was when last `distance_m` [m] or more from where it is, at
+  /// T_memory_robot: the newest recorded position that far from it, in the robot frame
+  /// [m]; nullopt when none is.
+  std::optional<Eigen::Vector2d> way_back_robot_m(const Pose2& T_memory_robot, double distance_m) const;
 
   std::size_t size() const { return poses_.size(); }
 

@@ -42,10 +42,16 @@ class SafetyGovernor {
                   const MemoryFrame::Update& frame, const MotionGenerator& motion, double dt_s, double hold_s,
                   ControlDiagnostics* diag);
 
-  /// The reverse speed of a back-off this cycle [m/s], or nullopt when the follower is not
-  /// backing off, or has no room left (which ends the back-off). Call after limit().
-  std::optional<double> back_off_speed_mps(const ControlInput& input, const MemoryFrame::Update& frame,
-                                           bool has_scan, double hold_s, ControlDiagnostics* diag);
+  /// A back-off's command this cycle: reverse at `speed_mps` [m/s] (> 0) along the arc of
+  /// `curvature_per_m` [1/m] (robot frame, as OwnTrack's; 0: straight back).
+  struct BackOff {
+    double speed_mps;
+    double curvature_per_m;
+  };
+  /// This cycle's back-off, or nullopt when the follower is not backing off, or has no
+  /// room it can move in (which ends the back-off). Call after limit().
+  std::optional<BackOff> back_off(const ControlInput& input, const MemoryFrame::Update& frame, bool has_scan,
+                                  double hold_s, ControlDiagnostics* diag);
 
   /// Appends the braking limit's remembered returns that `placed_scan` does not cover
   /// (robot frame at frame.T_memory_robot, m), as of its last cycle; none when it is off.
@@ -60,6 +66,10 @@ class SafetyGovernor {
   std::size_t remembered_returns() const { return braking_limit_.remembered_returns(); }
 
  private:
+  // The curvature [1/m] of the arc back to where the own track was `reach_m` [m] from
+  // here; 0 when that lies beside or ahead of the rear, or the track is shorter.
+  double way_back_curvature_per_m(const MemoryFrame::Update& frame, double reach_m) const;
+
   SafetyGovernorOptions options_;
   RobotModel robot_;
   BrakingLimit braking_limit_;

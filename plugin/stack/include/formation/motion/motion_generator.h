@@ -58,13 +58,15 @@ class MotionGenerator {
   /// safe stop. The command reaches exactly zero once the state enters the dead band.
   MotionStep brake(double dt_s);
 
-  /// Drives the state straight back, towards (-speed_mps, 0), at the acceleration limits
-  /// over `dt_s` [s]; while the state still turns, it brakes to rest first, so that the
-  /// robot backs along the line it faces. `speed_mps` [m/s] >= 0 bounds the reverse speed
-  /// in place of the limits' max_reverse_mps: the caller has checked the way back (a
-  /// follower backing off over its own track, StallRelief), and bounds it by the robot's
-  /// own reverse limit.
-  MotionStep back_up(double speed_mps, double dt_s);
+  /// Drives the state back along the arc of `curvature_per_m` [1/m] (robot frame, > 0:
+  /// the arc driven forward would turn left), towards (-speed_mps, -speed_mps *
+  /// curvature_per_m), at the acceleration limits over `dt_s` [s]. Straight back
+  /// (curvature 0), while the state still turns it brakes to rest first, so that the robot
+  /// backs along the line it faces. `speed_mps` [m/s] >= 0 bounds the reverse speed in
+  /// place of the limits' max_reverse_mps: the caller has checked the way back (a follower
+  /// backing off over its own track, StallRelief), and bounds it by the robot's own
+  /// reverse limit.
+  MotionStep back_up(double speed_mps, double curvature_per_m, double dt_s);
 
   /// Sets the state, for instance to the measured velocity when a robot is taken over.
   void reset(const VelocityCommand& state = {});
