@@ -100,6 +100,22 @@ TEST(StallRelief, ABackOffEndsWhenGivingWayEndsOrTheWayBackIsBlocked) {
   EXPECT_EQ(blocked.update(40.6, {0.0, 0.0}, true), kBackOff);
 }
 
+// Relieved, then giving way: held there for the stall time while it gives way, it backs off
+// (relief ends); giving way for less, or not at all, it stays relieved.
+TEST(StallRelief, ARelievedFollowerHeldWhileGivingWayBacksOff) {
+  StallRelief relief(options());
+  relief.update(0.0, {0.0, 0.0}, false);
+  ASSERT_EQ(relief.update(20.1, {0.0, 0.0}, false), kRelief);
+  EXPECT_EQ(relief.update(25.0, {0.1, 0.0}, false), kRelief);
+  EXPECT_EQ(relief.update(30.0, {0.1, 0.0}, true), kRelief);  // its giving-way clock starts
+  EXPECT_EQ(relief.update(40.0, {0.1, 0.0}, false), kRelief);  // and starts again from here
+  EXPECT_EQ(relief.update(45.0, {0.1, 0.0}, true), kRelief);
+  EXPECT_EQ(relief.update(60.0, {0.2, 0.0}, true), kRelief);  // 20 s from 40 s
+  EXPECT_EQ(relief.update(60.1, {0.2, 0.0}, true), kBackOff);
+  EXPECT_FALSE(relief.relieved());
+  EXPECT_TRUE(relief.backing_off());
+}
+
 // Each clock runs for one kind of waiting: giving way restarts the relief's clock, and
 // no longer giving way the back-off's.
 TEST(StallRelief, EachKindOfWaitingHasItsOwnClock) {

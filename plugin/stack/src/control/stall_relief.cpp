@@ -18,7 +18,13 @@ void StallRelief::restart_clocks() {
 
 StallResponse StallRelief::update(double now_s, const Eigen::Vector2d& p_m, bool giving_way) {
   if (relief_from_m_) {
-    if ((p_m - *relief_from_m_).norm() < options_.release_distance_m) return StallResponse::kRelief;
+    if ((p_m - *relief_from_m_).norm() < options_.release_distance_m) {
+      // Relieved and then giving way, it waits its turn: held there, it backs off.
+      if (!stalled(&back_off_anchor_, now_s, p_m, giving_way && options_.back_off)) return StallResponse::kRelief;
+      relief_from_m_.reset();
+      back_off_from_m_ = p_m;
+      return StallResponse::kBackOff;
+    }
     relief_from_m_.reset();
     restart_clocks();
   }

@@ -45,7 +45,9 @@ enum class StallResponse {
 /// anchor is older than stall_time_s, the follower is stalled, at its position then:
 /// - not giving way, it is relieved until it is release_distance_m from there (at the
 ///   narrow passage's mouth: the funnel's walls, whose ends it is past, held it back
-///   against its links' pull into the zone);
+///   against its links' pull into the zone); relieved, its giving-way clock still runs, and
+///   held while it gives way it backs off as below (a relieved follower that gives way to
+///   another at the mouth stood in that one's way);
 /// - giving way, it backs off until it is back_off_distance_m from there, it gives way no
 ///   more, or its way back is blocked (stop_back_off): two followers wedged side by side at
 ///   the mouth, each nosed in towards the other, and neither can go on or turn.
