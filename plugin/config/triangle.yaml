@@ -90,7 +90,7 @@ controller:
       stall_time_s: 12.0       # ... once it has not moved stall_distance_m in this long
       stall_distance_m: 0.25
       release_distance_m: 1.0  # ... until it is this far from where it stalled
-      back_off: true           # a follower stalled while giving way backs straight off over its own track
+      back_off: true           # a follower stalled while giving way backs off over its own track
       back_off_distance_m: 0.5 # ... this far at most
       back_off_speed_mps: 0.1
 

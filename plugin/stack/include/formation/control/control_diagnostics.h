@@ -65,7 +65,7 @@ struct ControlDiagnostics {
   bool giving_way = false;
   /// The follower was stalled and is relieved (StallRelief).
   bool stall_relief = false;
-  /// The follower stalled while giving way and backed straight off this cycle
+  /// The follower stalled while giving way and backed off this cycle
   /// (StallResponse::kBackOff), with this much of its own track behind it free of
   /// anything the braking limit knows of, its stop margin taken off [m] (+inf when not
   /// backing off).

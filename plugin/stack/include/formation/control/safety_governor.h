@@ -23,8 +23,9 @@ struct SafetyGovernorOptions {
 ///   remembered return and teammate's zone.
 /// - GiveWay: a follower beside one with the right of way holds back.
 /// - StallRelief: a follower held in place is relieved (walls it is past push it only
-///   across), or, stalled while giving way, backs straight off over its own track (OwnTrack)
-///   as far as the braking limit's points behind it allow.
+///   across), or, stalled while giving way, backs off over its own track (OwnTrack), along
+///   the arc back to where it was or straight, as far as the braking limit's points behind
+///   it allow.
 class SafetyGovernor {
  public:
   SafetyGovernor(const SafetyGovernorOptions& options, const FormationSpec& spec,

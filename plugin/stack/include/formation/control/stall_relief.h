@@ -32,7 +32,7 @@ struct StallReliefOptions {
 enum class StallResponse {
   kNone,     ///< not stalled: the structure's forces alone
   kRelief,   ///< stalled, not giving way: walls it is past push it only across
-  kBackOff,  ///< stalled while giving way: it backs straight off over its own track
+  kBackOff,  ///< stalled while giving way: it backs off over its own track
 };
 
 /// Tells a follower that is held in place from one that is moving or waiting its turn,
