@@ -22,6 +22,12 @@ namespace {
 
 // How often the driver logs its own timing (DriverTiming), on its clock [s].
 constexpr double kTimingLogPeriod_s = 10.0;
+// The laser's geometry is asked for this many times, this far apart [us], before the
+// driver takes the laser to sit at the robot's centre: a laser driver that forwards the
+// request (rangertolaser to Stage's ranger) may not have it yet while the server starts on
+// a busy computer.
+constexpr int kGeometryRequests = 40;
+constexpr useconds_t kGeometryRetry_us = 250000;
 
 using formation::driver::DriverCore;
 using formation::driver::DriverCycle;
@@ -181,14 +187,19 @@ int FormationDriver::MainSetup() {
   // A threaded request: MainSetup runs in this driver's thread, and the laser's driver must
   // answer from its own (an unthreaded request would run Stage's update here, beside the
   // server's, and deadlock).
-  Message* reply = laser_->Request(InQueue, PLAYER_MSGTYPE_REQ, PLAYER_LASER_REQ_GET_GEOM, nullptr, 0, nullptr);
-  if (reply && reply->GetHeader()->size >= sizeof(player_laser_geom_t)) {
-    const auto* geom = static_cast<player_laser_geom_t*>(reply->GetPayload());
-    T_robot_laser_ = formation::Pose2{{geom->pose.px, geom->pose.py}, geom->pose.pyaw};
-  } else {
-    PLAYER_WARN("formation: the laser gave no geometry; assuming it at the robot's centre");
+  for (int request = 1; request <= kGeometryRequests; ++request) {
+    std::unique_ptr<Message> reply(
+        laser_->Request(InQueue, PLAYER_MSGTYPE_REQ, PLAYER_LASER_REQ_GET_GEOM, nullptr, 0, nullptr));
+    if (reply && reply->GetHeader()->type == PLAYER_MSGTYPE_RESP_ACK &&
+        reply->GetHeader()->size >= sizeof(player_laser_geom_t)) {
+      const auto* geom = static_cast<player_laser_geom_t*>(reply->GetPayload());
+      T_robot_laser_ = formation::Pose2{{geom->pose.px, geom->pose.py}, geom->pose.pyaw};
+      return 0;
+    }
+    if (request < kGeometryRequests) usleep(kGeometryRetry_us);
   }
-  delete reply;
+  PLAYER_WARN1("formation: the laser gave no geometry in %d requests; assuming it at the robot's centre",
+               kGeometryRequests);
   return 0;
 }
 

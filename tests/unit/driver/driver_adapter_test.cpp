@@ -4,6 +4,7 @@
 // the planner interface, waypoint replies, requests forwarded, a stale laser braking the
 // robot, and the stop and unsubscriptions on shutdown.
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,13 +45,15 @@ void write_block(const std::string& robot, bool planner) {
   if (robot == "leader") pd::set_option("map", {kSource + "/maps/demo/narrowing_corridor.yaml"});
 }
 
-// The devices, the laser answering its geometry request (mounted 0.16 m ahead) and the
-// output device answering any other request with four bytes.
-void add_devices() {
+// The devices, the laser answering its geometry request (mounted 0.16 m ahead) from the
+// request after its first `unanswered` ones, and the output device answering any other
+// request with four bytes.
+void add_devices(int unanswered = 0) {
   pd::add_device(kInput);
   pd::add_device(kOutput, [](uint8_t, const void*) { return std::optional<std::vector<unsigned char>>({1, 2, 3, 4}); });
-  pd::add_device(kLaser, [](uint8_t subtype, const void*) -> std::optional<std::vector<unsigned char>> {
-    if (subtype != PLAYER_LASER_REQ_GET_GEOM) return std::nullopt;
+  auto asked = std::make_shared<int>(0);
+  pd::add_device(kLaser, [asked, unanswered](uint8_t subtype, const void*) -> std::optional<std::vector<unsigned char>> {
+    if (subtype != PLAYER_LASER_REQ_GET_GEOM || ++*asked <= unanswered) return std::nullopt;
     player_laser_geom_t geom{};
     geom.pose.px = 0.16;
     const auto* bytes = reinterpret_cast<const unsigned char*>(&geom);
@@ -118,9 +121,9 @@ class Cycles {
 };
 
 // A driver for `robot` with all its devices, its thread started and MainSetup done.
-Driver* start_driver(const std::string& robot, bool planner) {
+Driver* start_driver(const std::string& robot, bool planner, int unanswered_geometry_requests = 0) {
   write_block(robot, planner);
-  add_devices();
+  add_devices(unanswered_geometry_requests);
   Driver* driver = make_driver();
   if (!driver || driver->Setup() != 0 || !pd::wait_for([] { return pd::main_setup_result().has_value(); })) return nullptr;
   return driver;
@@ -194,6 +197,17 @@ TEST(DriverAdapter, SetupFailsWhenARequiredDeviceCannotBeFound) {
   ASSERT_EQ(driver->Setup(), 0);
   ASSERT_TRUE(pd::wait_for([] { return pd::main_setup_result().has_value(); }));
   EXPECT_EQ(*pd::main_setup_result(), -1);
+  driver->Shutdown();
+  delete driver;
+}
+
+// A laser whose driver does not have its geometry yet (Stage's ranger behind rangertolaser,
+// the server starting on a busy computer) is asked again until it answers.
+TEST(DriverAdapter, AsksTheLaserItsGeometryAgainUntilItAnswers) {
+  Driver* driver = start_driver("left", false, 2);
+  ASSERT_NE(driver, nullptr);
+  EXPECT_EQ(*pd::main_setup_result(), 0);
+  EXPECT_EQ(pd::asked_of(kLaser).size(), 3u);
   driver->Shutdown();
   delete driver;
 }
