@@ -31,6 +31,7 @@ add_library(formation_stack SHARED
   src/maps/load_map.cpp
   src/motion/motion_generator.cpp
   src/robot/base_response.cpp
+  src/robot/footprint.cpp
   src/planning/blockage_diagnosis.cpp
   src/planning/dstar_lite.cpp
   src/planning/estar_planner.cpp

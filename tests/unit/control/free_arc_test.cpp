@@ -22,6 +22,24 @@ constexpr double kHorizon_m = 3.0;
 // A point on the centre's own arc, s0 along it: in the frame of the footprint placed s
 // along the arc it lies at angle phi = k (s0 - s) round the circle, x = sin(phi) / k ahead
 // of the centre, so the front edge (x = L/2) meets it at s = s0 - asin(k L/2) / k.
+// The pose along an arc: a quarter circle of 2 m radius to the left ends at (2, 2) facing
+// left; two pieces of an arc, backwards or forwards, make the whole; curvature 0 is straight.
+TEST(FreeArc, PoseAlongAnArcComposes) {
+  const Pose2 quarter = pose_along_arc(0.5, M_PI);
+  EXPECT_NEAR(quarter.translation_m.x(), 2.0, 1e-12);
+  EXPECT_NEAR(quarter.translation_m.y(), 2.0, 1e-12);
+  EXPECT_NEAR(quarter.heading_rad, M_PI / 2.0, 1e-12);
+  for (const double k : {-2.0, 0.7}) {
+    const Pose2 whole = pose_along_arc(k, -0.5);
+    const Pose2 pieces = pose_along_arc(k, -0.2).compose(pose_along_arc(k, -0.3));
+    EXPECT_NEAR((whole.translation_m - pieces.translation_m).norm(), 0.0, 1e-12) << k;
+    EXPECT_NEAR(whole.heading_rad, pieces.heading_rad, 1e-12) << k;
+  }
+  const Pose2 straight = pose_along_arc(0.0, -0.4);
+  EXPECT_EQ(straight.translation_m, Eigen::Vector2d(-0.4, 0.0));
+  EXPECT_EQ(straight.heading_rad, 0.0);
+}
+
 TEST(FreeArc, APointOnTheCentresArcIsMetByTheFrontEdge) {
   const Footprint footprint{0.51, 0.50};
   for (const double k : {0.5, -0.5, 1.5, -2.0}) {

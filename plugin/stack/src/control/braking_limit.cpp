@@ -24,23 +24,6 @@ constexpr int kSweepBisections = 6;
 // Spacing of the points laid round a teammate's zone [m].
 constexpr double kOutlineSpacing_m = 0.05;
 
-// Appends points along the outline of a footprint placed at T_robot_zone (this robot's
-// frame), no more than kOutlineSpacing_m apart.
-void append_footprint_outline(const Pose2& T_robot_zone, const Footprint& footprint,
-                              std::vector<Eigen::Vector2d>* points_robot_m) {
-  const double hl = 0.5 * footprint.length_m, hw = 0.5 * footprint.width_m;
-  const RigidTransform2 robot_zone = T_robot_zone.rigid_transform();
-  const Eigen::Vector2d corners[4] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
-  for (int c = 0; c < 4; ++c) {
-    const Eigen::Vector2d& a = corners[c];
-    const Eigen::Vector2d& b = corners[(c + 1) % 4];
-    const int steps = static_cast<int>(std::ceil((b - a).norm() / kOutlineSpacing_m));
-    for (int i = 0; i < steps; ++i) {
-      points_robot_m->push_back(robot_zone.transform_point(a + (b - a) * (static_cast<double>(i) / steps)));
-    }
-  }
-}
-
 // The curvature of a command [1/m]; 0 below the dead band, where the robot does not drive.
 double curvature_of(const VelocityCommand& c, const MotionLimits& limits) {
   return c.linear_mps > limits.deadband_linear_mps ? c.angular_radps / c.linear_mps : 0.0;
@@ -96,7 +79,7 @@ void BrakingLimit::gather(const ControlInput& input, const InputCheck& inputs, c
     const Pose2 T_world_zone{T_world_teammate.transform_point({0.5 * travel_m, 0.0}), T_world_teammate.heading_rad};
     const Pose2 T_robot_zone{T_world_robot.inverse_transform_point(T_world_zone.translation_m),
                              T_world_zone.heading_rad - T_world_robot.heading_rad};
-    append_footprint_outline(T_robot_zone, teammate_zone, &obstacles_.points_robot_m);
+    append_footprint_outline(T_robot_zone, teammate_zone, kOutlineSpacing_m, &obstacles_.points_robot_m);
     teammate_zones_.push_back({T_robot_zone.rigid_transform(), teammate_zone});
   }
   // Ground the scan no longer shows, beside and behind the robot, is taken from the

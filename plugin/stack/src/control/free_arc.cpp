@@ -79,6 +79,12 @@ const Pose& pose_at_step(std::vector<Pose>* poses, int i, const MakePose& make) 
 
 }  // namespace
 
+Pose2 pose_along_arc(double curvature_per_m, double arc_length_m) {
+  if (curvature_per_m == 0.0) return Pose2{{arc_length_m, 0.0}, 0.0};
+  const ArcPose pose(curvature_per_m, arc_length_m);
+  return Pose2{pose.origin_m, curvature_per_m * arc_length_m};
+}
+
 double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, double curvature_per_m,
                          const Footprint& footprint, double horizon_m, double step_m) {
   const double half_length_m = 0.5 * footprint.length_m, half_width_m = 0.5 * footprint.width_m;

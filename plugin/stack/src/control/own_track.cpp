@@ -44,36 +44,24 @@ bool OwnTrack::on_track(const Eigen::Vector2d& point_memory_m, const Footprint& 
 
 double OwnTrack::free_distance_back_m(const Pose2& T_memory_robot, const Footprint& footprint, double horizon_m,
                                       double step_m, double curvature_per_m) const {
-  const double hl = 0.5 * footprint.length_m, hw = 0.5 * footprint.width_m;
-  const int across = std::max(1, static_cast<int>(std::ceil(footprint.width_m / kEdgeSpacing_m)));
   // Straight back, the rear edge moved back; along an arc, the whole outline on the arc.
   std::vector<Eigen::Vector2d> outline_robot_m;
-  for (int i = 0; i <= across; ++i) {
-    const double y_m = -hw + footprint.width_m * (static_cast<double>(i) / across);
-    outline_robot_m.emplace_back(-hl, y_m);
-    if (curvature_per_m != 0.0) outline_robot_m.emplace_back(hl, y_m);
-  }
-  if (curvature_per_m != 0.0) {
-    const int along = std::max(1, static_cast<int>(std::ceil(footprint.length_m / kEdgeSpacing_m)));
-    for (int i = 1; i < along; ++i) {
-      const double x_m = -hl + footprint.length_m * (static_cast<double>(i) / along);
-      outline_robot_m.emplace_back(x_m, -hw);
-      outline_robot_m.emplace_back(x_m, hw);
+  if (curvature_per_m == 0.0) {
+    const double hl = 0.5 * footprint.length_m, hw = 0.5 * footprint.width_m;
+    const int samples = std::max(1, static_cast<int>(std::ceil(footprint.width_m / kEdgeSpacing_m)));
+    for (int i = 0; i <= samples; ++i) {
+      outline_robot_m.emplace_back(-hl, -hw + footprint.width_m * (static_cast<double>(i) / samples));
     }
+  } else {
+    append_footprint_outline(Pose2{}, footprint, kEdgeSpacing_m, &outline_robot_m);
   }
   const int steps = static_cast<int>(std::floor(horizon_m / step_m + 1e-9));
   double free_m = 0.0;
   for (int s = 1; s <= steps; ++s) {
     const double back_m = s * step_m;
-    const double turn_rad = -curvature_per_m * back_m;
-    const Pose2 T_robot_step =
-        curvature_per_m == 0.0
-            ? Pose2{}
-            : Pose2{{std::sin(turn_rad) / curvature_per_m, (1.0 - std::cos(turn_rad)) / curvature_per_m}, turn_rad};
+    const RigidTransform2 robot_step = pose_along_arc(curvature_per_m, -back_m).rigid_transform();
     for (const Eigen::Vector2d& q_robot_m : outline_robot_m) {
-      const Eigen::Vector2d q_step_m =
-          curvature_per_m == 0.0 ? Eigen::Vector2d(q_robot_m.x() - back_m, q_robot_m.y()) : T_robot_step.transform_point(q_robot_m);
-      if (!on_track(T_memory_robot.transform_point(q_step_m), footprint)) return free_m;
+      if (!on_track(T_memory_robot.transform_point(robot_step.transform_point(q_robot_m)), footprint)) return free_m;
     }
     free_m = back_m;
   }

@@ -1,8 +1,11 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "formation/common/pose2.h"
 
 namespace formation {
 
@@ -23,5 +26,11 @@ struct Footprint {
   /// Radius of the largest circle inside it [m]: the narrowest gap it can pass is twice this.
   double inscribed_radius_m() const { return 0.5 * std::min(length_m, width_m); }
 };
+
+/// Appends points along the outline of `footprint` placed at T_frame_footprint (m, in that
+/// frame), corners included, no more than `spacing_m` (> 0) apart, edge by edge from the
+/// front left corner.
+void append_footprint_outline(const Pose2& T_frame_footprint, const Footprint& footprint, double spacing_m,
+                              std::vector<Eigen::Vector2d>* points_m);
 
 }  // namespace formation
