@@ -47,6 +47,7 @@ if(FORMATION_BUILD_TESTS)
   formation_test(planning_test
     unit/planning/blockage_diagnosis_test.cpp
     unit/planning/estar_planner_test.cpp
+    unit/planning/distance_transform_test.cpp
     unit/planning/inflation_test.cpp
     unit/planning/dstar_lite_test.cpp
     unit/planning/nearness_diagram_test.cpp

@@ -36,6 +36,7 @@ add_library(formation_stack SHARED
   src/planning/dstar_lite.cpp
   src/planning/estar_planner.cpp
   src/planning/global_obstacle_map.cpp
+  src/planning/distance_transform.cpp
   src/planning/inflation.cpp
   src/planning/inflated_obstacles.cpp
   src/planning/local_obstacle_map.cpp

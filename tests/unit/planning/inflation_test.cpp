@@ -44,7 +44,7 @@ TEST(InflatedObstacles, OneObstacleCellCostsItsDiskByTheProfile) {
   GridGeometry g;
   g.resolution_m = 0.05;
   g.width = g.height = 60;
-  InflatedObstacles inflated(g, kProfile);
+  InflatedObstacles inflated(OccupancyGrid(g), kProfile);
   std::vector<CellIndex> changed;
   const CellIndex o{30, 30};
   inflated.set_occupied(o, true, &changed);
@@ -106,6 +106,51 @@ TEST(LocalObstacleMap, CostsAfterRandomChangesAndMovesEqualAFreshMap) {
       for (int x = min.x; x < min.x + size; ++x) {
         ASSERT_EQ(map.cost({x, y}), fresh.cost({x, y})) << "round " << round << " at " << x << "," << y;
       }
+    }
+  }
+}
+
+// A prior map's obstacles, given at once as fixed ones, cost every cell what the same
+// obstacles counted one by one do, and obstacles added and removed at random among them
+// report the same cells changed, in the same order; a fixed cell cannot be cleared.
+TEST(InflatedObstacles, FixedObstaclesCostWhatTheSameObstaclesCountedDo) {
+  std::mt19937 rng(11);
+  GridGeometry g;
+  g.resolution_m = 0.05;
+  g.width = 70;
+  g.height = 50;
+  OccupancyGrid prior(g);
+  std::bernoulli_distribution wall(0.05);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) prior.set_occupied({x, y}, wall(rng) || x == 20);
+  }
+  InflatedObstacles fixed(prior, kProfile);
+  InflatedObstacles counted(OccupancyGrid(g), kProfile);
+  std::vector<CellIndex> changed_fixed, changed_counted;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (prior.occupied({x, y})) counted.set_occupied({x, y}, true, &changed_counted);
+    }
+  }
+  std::uniform_int_distribution<int> column(0, g.width - 1), row(0, g.height - 1);
+  for (int change = 0; change < 400; ++change) {
+    const CellIndex c{column(rng), row(rng)};
+    if (prior.occupied(c)) {
+      changed_fixed.clear();
+      fixed.set_occupied(c, false, &changed_fixed);
+      EXPECT_TRUE(changed_fixed.empty());
+      EXPECT_TRUE(fixed.occupied(c));
+      continue;
+    }
+    const bool occupied = std::bernoulli_distribution(0.6)(rng);
+    changed_fixed.clear();
+    changed_counted.clear();
+    fixed.set_occupied(c, occupied, &changed_fixed);
+    counted.set_occupied(c, occupied, &changed_counted);
+    ASSERT_EQ(changed_fixed, changed_counted) << "change " << change;
+    if (change % 50 != 0) continue;
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) ASSERT_EQ(fixed.cost({x, y}), counted.cost({x, y})) << x << "," << y;
     }
   }
 }

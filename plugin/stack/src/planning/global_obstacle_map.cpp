@@ -18,19 +18,11 @@ constexpr int kObstacleScore = 2;
 GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, const InflationProfile& inflation,
                                      double prior_wall_tolerance_m, double range_m)
     : prior_(prior),
-      inflated_(prior.geometry(), inflation),
+      inflated_(prior, inflation),
       score_(prior.geometry().cell_count(), 0),
       tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))),
       range_m_(range_m),
-      lethal_radius_m_(inflation.lethal_radius_m) {
-  std::vector<CellIndex> ignored;
-  const GridGeometry& g = prior.geometry();
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      if (prior.occupied({x, y})) inflated_.set_occupied({x, y}, true, &ignored);
-    }
-  }
-}
+      lethal_radius_m_(inflation.lethal_radius_m) {}
 
 std::vector<std::uint8_t> GlobalObstacleMap::obstacle_mask() const {
   const GridGeometry& g = geometry();

@@ -1,5 +1,6 @@
 #include "formation/planning/local_obstacle_map.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "formation/planning/grid_traversal.h"
@@ -23,37 +24,63 @@ void LocalObstacleMap::set_occupied(const CellIndex& c, bool occupied, std::vect
       changed);
 }
 
+namespace {
+
+// Visits, row by row, the cells of the n x n square at `min` that lie outside the one at
+// `other_min`.
+template <typename Visit>
+void for_each_cell_outside(const CellIndex& min, const CellIndex& other_min, int n, const Visit& visit) {
+  for (int y = min.y; y < min.y + n; ++y) {
+    const bool row_shared = y >= other_min.y && y < other_min.y + n;
+    const int skip_from = row_shared ? std::max(min.x, other_min.x) : min.x + n;
+    const int skip_to = row_shared ? std::min(min.x + n, other_min.x + n) : min.x + n;
+    for (int x = min.x; x < skip_from; ++x) visit(CellIndex{x, y});
+    for (int x = std::max(skip_from, skip_to); x < min.x + n; ++x) visit(CellIndex{x, y});
+  }
+}
+
+}  // namespace
+
 void LocalObstacleMap::move_to(const CellIndex& min_cell, std::vector<CellIndex>* changed,
                                std::vector<CellIndex>* entered) {
   const CellIndex old_min = window_.min_cell();
   if (old_min == min_cell) return;
   const int n = window_.size();
+  const RollingWindow old_window = window_;
   RollingWindow next = window_;
   next.set_min_cell(min_cell);
   // Forget the occupied cells that leave, while they are still inside the old window, so
   // the counts of the cells that stay lose their contribution.
   std::vector<CellIndex> leaving_flips;
-  for (int y = old_min.y; y < old_min.y + n; ++y) {
-    for (int x = old_min.x; x < old_min.x + n; ++x) {
-      const CellIndex c{x, y};
-      if (!next.contains(c) && occupied(c)) set_occupied(c, false, &leaving_flips);
-    }
-  }
+  for_each_cell_outside(old_min, min_cell, n, [&](const CellIndex& c) {
+    if (occupied(c)) set_occupied(c, false, &leaving_flips);
+  });
   // The slots of the cells that left now hold the cells that enter: they are free, and
-  // grown into by the obstacles that stayed.
+  // grown into by the obstacles that stayed, whose disks are spread over them alone.
   window_ = next;
-  const std::size_t first_entered = entered->size();
-  for (int y = min_cell.y; y < min_cell.y + n; ++y) {
-    for (int x = min_cell.x; x < min_cell.x + n; ++x) {
+  for_each_cell_outside(min_cell, old_min, n, [&](const CellIndex& c) {
+    const std::size_t slot = window_.slot(c);
+    occupied_[slot] = 0;
+    field_.clear(slot);
+    entered->push_back(c);
+  });
+  const auto entered_slot = [&](const CellIndex& m) {
+    return window_.contains(m) && !old_window.contains(m) ? window_.slot(m) : InflationField::kNoSlot;
+  };
+  const int reach = field_.reach_cells();
+  const CellIndex stay_min{std::max(old_min.x, min_cell.x), std::max(old_min.y, min_cell.y)};
+  const CellIndex stay_end{std::min(old_min.x, min_cell.x) + n, std::min(old_min.y, min_cell.y) + n};
+  for (int y = stay_min.y; y < stay_end.y; ++y) {
+    // Only obstacles within the disk's reach of the entered cells reach them.
+    const bool row_near = y - reach < stay_min.y || y + reach >= stay_end.y;
+    for (int x = stay_min.x; x < stay_end.x; ++x) {
+      if (!row_near && x - reach >= stay_min.x && x + reach < stay_end.x) {
+        x = stay_end.x - reach - 1;
+        continue;
+      }
       const CellIndex c{x, y};
-      if (x >= old_min.x && y >= old_min.y && x < old_min.x + n && y < old_min.y + n) continue;
-      occupied_[window_.slot(c)] = 0;
-      entered->push_back(c);
+      if (occupied_[window_.slot(c)] != 0) field_.add(c, entered_slot);
     }
-  }
-  for (std::size_t k = first_entered; k < entered->size(); ++k) {
-    const CellIndex& c = (*entered)[k];
-    field_.recount(window_.slot(c), c, [this](const CellIndex& m) { return occupied(m); });
   }
   for (const CellIndex& c : leaving_flips) {
     if (window_.contains(c)) changed->push_back(c);

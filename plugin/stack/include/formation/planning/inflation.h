@@ -37,8 +37,10 @@ struct InflationProfile {
 /// The cells around obstacle cells, each with the cost the profile gives it, kept by
 /// counting: every slot counts, per distance band, the obstacle cells around it, so adding
 /// or removing one obstacle cell touches only its disk of cost_radius_m, and the cells
-/// whose cost changed are reported for the planner to repair. Band 0 is the lethal disk;
-/// the bands beyond are one cell wide (cell centres lie at discrete distances anyway).
+/// whose cost changed are reported for the planner to repair. Obstacles that never leave
+/// (a prior map's) are not counted but given as one nearest band per slot, from a distance
+/// transform. Band 0 is the lethal disk; the bands beyond are one cell wide (cell centres
+/// lie at discrete distances anyway), and they never fall with distance.
 class InflationField {
  public:
   /// `slot_count` slots of storage, on cells of `resolution_m` [m].
@@ -49,17 +51,25 @@ class InflationField {
   double cost(std::size_t slot) const { return band_cost_[nearest_band_[slot]]; }
   /// The same in thousandths, rounded (0 when blocked): integer path costs sum exactly.
   std::int64_t milli_cost(std::size_t slot) const { return band_milli_cost_[nearest_band_[slot]]; }
-  /// Counts slot `slot`, holding cell `c`, from scratch: the obstacle cells of its disk
-  /// for which `occupied(cell)` holds (a rolling window's cell that entered beside
-  /// obstacles that stayed).
-  template <typename Occupied>
-  void recount(std::size_t slot, const CellIndex& c, const Occupied& occupied);
+  /// Forgets every obstacle counted at `slot`; the fixed obstacles' band stays.
+  void clear(std::size_t slot);
+  /// The farthest any disk offset reaches along either axis [cells].
+  int reach_cells() const { return reach_cells_; }
+  /// Obstacles that never leave, given per slot at once: the squared distance [cells^2]
+  /// from the slot's cell to the nearest fixed obstacle cell, any value beyond the disk when
+  /// none is near. The slot costs what a counted obstacle there would make it, and removing
+  /// counted obstacles never uncovers it; none of this is reported as changed.
+  void set_fixed_squared_distance(std::size_t slot, std::int64_t squared_distance_cells);
 
   /// Adds (`occupied`) or removes obstacle cell `c`'s contribution to the cells of its disk.
   /// `slot_of(cell)` gives the storage slot of a cell, or kNoSlot when it has none; cells
   /// whose cost changed are appended to `changed`.
   template <typename SlotOf>
   void spread(const CellIndex& c, bool occupied, const SlotOf& slot_of, std::vector<CellIndex>* changed);
+  /// Adds obstacle cell `c`'s contribution to the slots `slot_of` gives, reporting nothing
+  /// (slots just cleared, being counted afresh).
+  template <typename SlotOf>
+  void add(const CellIndex& c, const SlotOf& slot_of);
 
   static constexpr std::size_t kNoSlot = static_cast<std::size_t>(-1);
 
@@ -69,8 +79,6 @@ class InflationField {
     std::uint8_t band;
   };
   std::uint16_t& count(std::size_t slot, std::uint8_t band) { return counts_[slot * band_count_ + band]; }
-  /// Forgets everything counted at `slot`.
-  void clear(std::size_t slot);
 
   std::vector<Offset> disk_;
   std::vector<double> band_cost_;  // per band, and one more for "no obstacle near": 1
@@ -78,6 +86,10 @@ class InflationField {
   std::size_t band_count_;
   std::vector<std::uint16_t> counts_;
   std::vector<std::uint8_t> nearest_band_;  // band_count_ when no obstacle is near
+  std::vector<std::uint8_t> fixed_band_;    // the fixed obstacles' nearest band, likewise
+  // The band of a disk offset by its squared length [cells^2], band_count_ beyond the disk.
+  std::vector<std::uint8_t> band_by_squared_cells_;
+  int reach_cells_ = 0;
 };
 
 template <typename SlotOf>
@@ -99,21 +111,21 @@ void InflationField::spread(const CellIndex& c, bool occupied, const SlotOf& slo
     } else if (--k == 0 && o.band == nearest) {
       std::uint8_t next = o.band;
       while (next < none && count(slot, next) == 0) ++next;
+      next = std::min(next, fixed_band_[slot]);
+      if (next == nearest) continue;
       nearest = next;
       changed->push_back(n);
     }
   }
 }
 
-template <typename Occupied>
-void InflationField::recount(std::size_t slot, const CellIndex& c, const Occupied& occupied) {
-  clear(slot);
-  std::uint8_t& nearest = nearest_band_[slot];
-  // The disk is symmetric: the obstacle cells whose disks hold c are c's own disk.
+template <typename SlotOf>
+void InflationField::add(const CellIndex& c, const SlotOf& slot_of) {
   for (const Offset& o : disk_) {
-    if (!occupied(CellIndex{c.x + o.offset.x, c.y + o.offset.y})) continue;
+    const std::size_t slot = slot_of(CellIndex{c.x + o.offset.x, c.y + o.offset.y});
+    if (slot == kNoSlot) continue;
     ++count(slot, o.band);
-    nearest = std::min(nearest, o.band);
+    nearest_band_[slot] = std::min(nearest_band_[slot], o.band);
   }
 }
 
