@@ -50,12 +50,21 @@ DStarLite::Key DStarLite::calculate_key(const CellIndex& c) const {
 
 DStarLite::Neighbourhood DStarLite::neighbourhood(const CellIndex& centre) const {
   Neighbourhood around;
-  for (int k = 0; k < 9; ++k) {
-    const CellIndex c = neighbour(centre, k);
-    around.inside[k] = window_.contains(c);
-    around.blocked[k] = around.inside[k] && map_.blocked(c);
-    // In integers, so that equal paths cost exactly the same whatever the order of sums.
-    if (around.inside[k] && !around.blocked[k]) around.milli_cost[k] = map_.milli_cost(c);
+  const CellIndex& min = window_.min_cell();
+  const int size = window_.size();
+  for (int dy = -1; dy <= 1; ++dy) {
+    const int y = centre.y + dy;
+    const bool row_inside = y >= min.y && y < min.y + size;
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int k = 3 * (dy + 1) + (dx + 1);
+      const int x = centre.x + dx;
+      around.inside[k] = row_inside && x >= min.x && x < min.x + size;
+      if (!around.inside[k]) continue;
+      around.slot[k] = window_.slot({x, y});
+      around.blocked[k] = map_.slot_blocked(around.slot[k]);
+      // In integers, so that equal paths cost exactly the same whatever the order of sums.
+      if (!around.blocked[k]) around.milli_cost[k] = map_.slot_milli_cost(around.slot[k]);
+    }
   }
   return around;
 }
@@ -72,8 +81,8 @@ DStarLite::Cost DStarLite::edge_cost(const Neighbourhood& around, int k) {
   return kSideCost * (around.milli_cost[kCentre] + around.milli_cost[k]) / 2000;
 }
 
-DStarLite::Cost DStarLite::cost_through(const CellIndex& centre, const Neighbourhood& around, int k) const {
-  return add(edge_cost(around, k), g_[window_.slot(neighbour(centre, k))]);
+DStarLite::Cost DStarLite::cost_through(const Neighbourhood& around, int k) const {
+  return add(edge_cost(around, k), g_[around.slot[k]]);
 }
 
 DStarLite::Neighbours DStarLite::neighbours(const CellIndex& c) const {
@@ -103,7 +112,7 @@ void DStarLite::update_vertex(const CellIndex& c) {
     const Neighbourhood around = neighbourhood(c);
     if (!around.blocked[4]) {
       for (int k = 0; k < 9; ++k) {
-        if (k != 4 && around.inside[k]) best = std::min(best, cost_through(c, around, k));
+        if (k != 4 && around.inside[k]) best = std::min(best, cost_through(around, k));
       }
     }
     rhs_[s] = best;
@@ -234,7 +243,7 @@ std::vector<Eigen::Vector2d> DStarLite::path() const {
     const Neighbourhood around = neighbourhood(c);
     for (int k = 0; k < 9; ++k) {
       if (k == 4 || !around.inside[k]) continue;
-      const Cost cost = cost_through(c, around, k);
+      const Cost cost = cost_through(around, k);
       if (cost < best_cost) {
         best_cost = cost;
         best = neighbour(c, k);

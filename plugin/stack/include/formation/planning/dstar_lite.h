@@ -78,10 +78,11 @@ class DStarLite {
   };
 
   /// A cell's 3 x 3 neighbourhood, index (dy + 1) * 3 + (dx + 1): which cells lie in the
-  /// window, which are blocked and what the others cost (in thousandths), read once, since
-  /// the eight moves out of the centre depend on these nine cells and no others.
+  /// window, their slots, which are blocked and what the others cost (in thousandths), read
+  /// once, since the eight moves out of the centre depend on these nine cells and no others.
   struct Neighbourhood {
     std::array<bool, 9> inside{};
+    std::array<std::size_t, 9> slot{};  // of the cells inside
     std::array<bool, 9> blocked{};
     std::array<Cost, 9> milli_cost{};
   };
@@ -90,8 +91,8 @@ class DStarLite {
   static CellIndex neighbour(const CellIndex& centre, int k) { return {centre.x + k % 3 - 1, centre.y + k / 3 - 1}; }
   /// Cost of the move from the centre of `around` to its cell k (inside the window).
   static Cost edge_cost(const Neighbourhood& around, int k);
-  /// Cost to the goal through cell k of `around`, the neighbourhood of `centre`.
-  Cost cost_through(const CellIndex& centre, const Neighbourhood& around, int k) const;
+  /// Cost to the goal through cell k (inside the window) of `around`.
+  Cost cost_through(const Neighbourhood& around, int k) const;
 
   Cost heuristic(const CellIndex& a, const CellIndex& b) const;
   Key calculate_key(const CellIndex& c) const;

@@ -26,6 +26,9 @@ class LocalObstacleMap {
   double cost(const CellIndex& world_cell) const { return field_.cost(window_.slot(world_cell)); }
   /// The same in thousandths, rounded (InflationField::milli_cost).
   std::int64_t milli_cost(const CellIndex& world_cell) const { return field_.milli_cost(window_.slot(world_cell)); }
+  /// blocked() and milli_cost() of the cell inside the window that window() stores at `slot`.
+  bool slot_blocked(std::size_t slot) const { return field_.blocked(slot); }
+  std::int64_t slot_milli_cost(std::size_t slot) const { return field_.milli_cost(slot); }
   bool occupied(const CellIndex& world_cell) const {
     return window_.contains(world_cell) && occupied_[window_.slot(world_cell)] != 0;
   }
