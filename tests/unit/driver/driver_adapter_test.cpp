@@ -52,7 +52,8 @@ void add_devices(int unanswered = 0) {
   pd::add_device(kInput);
   pd::add_device(kOutput, [](uint8_t, const void*) { return std::optional<std::vector<unsigned char>>({1, 2, 3, 4}); });
   auto asked = std::make_shared<int>(0);
-  pd::add_device(kLaser, [asked, unanswered](uint8_t subtype, const void*) -> std::optional<std::vector<unsigned char>> {
+  using Reply = std::optional<std::vector<unsigned char>>;
+  pd::add_device(kLaser, [asked, unanswered](uint8_t subtype, const void*) -> Reply {
     if (subtype != PLAYER_LASER_REQ_GET_GEOM || ++*asked <= unanswered) return std::nullopt;
     player_laser_geom_t geom{};
     geom.pose.px = 0.16;

@@ -199,7 +199,8 @@ double BrakingLimit::free_distance_back_m(double reach_m, double curvature_per_m
   mirrored_robot_m_.clear();
   // Mirrored front to back, the way back along an arc is the way ahead along the same arc.
   for (const Eigen::Vector2d& p : obstacles_.points_robot_m) mirrored_robot_m_.emplace_back(-p.x(), p.y());
-  return free_arc_length_m(mirrored_robot_m_, curvature_per_m, robot_.footprint, reach_m + options_.stop_margin_m, kArcStep_m) -
+  return free_arc_length_m(mirrored_robot_m_, curvature_per_m, robot_.footprint, reach_m + options_.stop_margin_m,
+                           kArcStep_m) -
          options_.stop_margin_m;
 }
 

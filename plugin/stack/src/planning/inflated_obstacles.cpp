@@ -12,7 +12,8 @@ InflatedObstacles::InflatedObstacles(const OccupancyGrid& fixed_obstacles, const
     if (fixed_obstacles.occupied(geometry_.from_linear(i))) occupied_[i] = kFixed;
   }
   // The fixed obstacles' costs from one distance transform, not a disk spread per cell.
-  const std::vector<std::int64_t> squared_cells = squared_distance_transform(occupied_, geometry_.width, geometry_.height);
+  const std::vector<std::int64_t> squared_cells =
+      squared_distance_transform(occupied_, geometry_.width, geometry_.height);
   for (std::size_t i = 0; i < squared_cells.size(); ++i) field_.set_fixed_squared_distance(i, squared_cells[i]);
 }
 

@@ -70,16 +70,19 @@ void LocalObstacleMap::move_to(const CellIndex& min_cell, std::vector<CellIndex>
   const int reach = field_.reach_cells();
   const CellIndex stay_min{std::max(old_min.x, min_cell.x), std::max(old_min.y, min_cell.y)};
   const CellIndex stay_end{std::min(old_min.x, min_cell.x) + n, std::min(old_min.y, min_cell.y) + n};
+  const auto spread_row = [&](int y, int x_from, int x_to) {
+    for (int x = x_from; x < x_to; ++x) {
+      if (occupied_[window_.slot({x, y})] != 0) field_.add({x, y}, entered_slot);
+    }
+  };
   for (int y = stay_min.y; y < stay_end.y; ++y) {
-    // Only obstacles within the disk's reach of the entered cells reach them.
-    const bool row_near = y - reach < stay_min.y || y + reach >= stay_end.y;
-    for (int x = stay_min.x; x < stay_end.x; ++x) {
-      if (!row_near && x - reach >= stay_min.x && x + reach < stay_end.x) {
-        x = stay_end.x - reach - 1;
-        continue;
-      }
-      const CellIndex c{x, y};
-      if (occupied_[window_.slot(c)] != 0) field_.add(c, entered_slot);
+    // Only obstacles within the disk's reach of the staying cells' edge reach the entered ones.
+    if (y - reach < stay_min.y || y + reach >= stay_end.y) {
+      spread_row(y, stay_min.x, stay_end.x);
+    } else {
+      const int left_end = std::min(stay_end.x, stay_min.x + reach);
+      spread_row(y, stay_min.x, left_end);
+      spread_row(y, std::max(left_end, stay_end.x - reach), stay_end.x);
     }
   }
   for (const CellIndex& c : leaving_flips) {

@@ -10,6 +10,11 @@
 
 namespace formation {
 
+/// The pose reached after `arc_length_m` [m] (< 0: driven backwards) along the arc of
+/// `curvature_per_m` [1/m] (> 0 turns left going forward) from the robot frame's origin,
+/// in that frame.
+Pose2 pose_along_arc(double curvature_per_m, double arc_length_m);
+
 /// How far the robot's centre can drive forward along the arc of constant curvature
 /// `curvature_per_m` (1/m, positive turning left; 0: straight ahead) before its footprint
 /// first covers one of `points_robot_m` (robot frame at the start of the arc, m) [m].
@@ -23,11 +28,6 @@ namespace formation {
 /// +infinity when no point is reached within the horizon. Straight ahead the answer is
 /// exact: the distance from the footprint's front edge to the nearest point in the strip
 /// it sweeps.
-/// The pose reached after `arc_length_m` [m] (< 0: driven backwards) along the arc of
-/// `curvature_per_m` [1/m] (> 0 turns left going forward) from the robot frame's origin,
-/// in that frame.
-Pose2 pose_along_arc(double curvature_per_m, double arc_length_m);
-
 double free_arc_length_m(const std::vector<Eigen::Vector2d>& points_robot_m, double curvature_per_m,
                          const Footprint& footprint, double horizon_m, double step_m);
 
