@@ -242,7 +242,7 @@ RunResult run_scenario(const Scenario& scenario, const std::function<void(double
       if (const std::optional<formation::PlanView> plan = leader_cycle.plan()) {
         const bool first_plan = result.plans.empty() && plan->valid;
         if (first_plan || (!result.plans.empty() && plan->replans != result.plans.back().replans)) {
-          result.plans.push_back({now, plan->replans, *plan->path_world_m});
+          result.plans.push_back({now, plan->replans, leader_cycle.plan_path_world_m()});
         }
       }
 

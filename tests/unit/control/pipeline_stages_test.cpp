@@ -327,8 +327,9 @@ TEST(RobotCycle, ALeadersStaleScanIsWithheldFromItsPlanner) {
   EXPECT_EQ(driving.diagnostics.safe_stop, SafeStopReason::kNone);
   ASSERT_TRUE(leader.plan().has_value());
   EXPECT_TRUE(leader.plan()->valid);
-  ASSERT_NE(leader.plan()->path_world_m, nullptr);
-  EXPECT_NEAR((leader.plan()->path_world_m->back() - Eigen::Vector2d(8.0, 0.0)).norm(), 0.0, 0.5);
+  const std::vector<Eigen::Vector2d> path_world_m = leader.plan_path_world_m();
+  ASSERT_FALSE(path_world_m.empty());
+  EXPECT_NEAR((path_world_m.back() - Eigen::Vector2d(8.0, 0.0)).norm(), 0.0, 0.5);
   EXPECT_FALSE(RobotCycle(config, 1, nullptr).plan().has_value());
 }
 

@@ -2,6 +2,7 @@
 // to show the difference), incremental repair against recomputation, paths.
 #include "formation/planning/estar_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -207,6 +208,51 @@ TEST(EStar, PathGoesAroundAWallThroughItsGap) {
   }
   EXPECT_TRUE(through_gap);
   EXPECT_EQ(path.back(), goal);
+}
+
+// A descent with a horizon is the whole path's beginning: it ends at the first waypoint
+// past the start that is outside the region and far enough from the robot, or at the goal.
+TEST(EStar, PathToAHorizonIsTheWholePathUpToItsFirstWaypointBeyond) {
+  GridGeometry g = free_grid(60);
+  EStarPlanner planner(g, EStarOptions{});
+  for (int y = 0; y < 60; ++y) {
+    if (y >= 48 && y < 52) continue;
+    planner.set_blocked({30, y}, true);
+    planner.set_blocked({31, y}, true);
+  }
+  const Eigen::Vector2d start(5.0, 5.0), goal(25.0, 5.0);
+  planner.set_goal(goal);
+  planner.repair_until(start);
+  EXPECT_TRUE(planner.reaches_goal(start));
+  const std::vector<Eigen::Vector2d> whole = planner.extract_path(start);
+  struct Case {
+    Eigen::AlignedBox2d region;
+    double min_distance_m;
+  };
+  const Case cases[] = {
+      {Eigen::AlignedBox2d(Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(9.0, 9.0)), 0.0},
+      {Eigen::AlignedBox2d(Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(9.0, 9.0)), 12.0},  // beyond the region
+      {Eigen::AlignedBox2d(Eigen::Vector2d(4.0, 4.0), Eigen::Vector2d(6.0, 6.0)), 0.5},
+      {Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(30.0, 30.0)), 0.0},  // holds the goal
+  };
+  for (const Case& c : cases) {
+    const std::vector<Eigen::Vector2d> ahead =
+        planner.extract_path(start, DescentHorizon{c.region, start, c.min_distance_m});
+    ASSERT_GE(ahead.size(), 2u);
+    ASSERT_LE(ahead.size(), whole.size());
+    EXPECT_TRUE(std::equal(ahead.begin(), ahead.end(), whole.begin()));
+    const auto beyond = [&](const Eigen::Vector2d& p) {
+      return !c.region.contains(p) && (p - start).norm() >= c.min_distance_m;
+    };
+    for (std::size_t k = 1; k + 1 < ahead.size(); ++k) EXPECT_FALSE(beyond(ahead[k])) << k;
+    if (ahead.size() < whole.size()) {
+      EXPECT_TRUE(beyond(ahead.back()));
+    } else {
+      EXPECT_EQ(ahead.back(), goal);
+    }
+  }
+  EXPECT_EQ(planner.extract_path(start, DescentHorizon{cases[3].region, start, 0.0}).size(), whole.size());
+  EXPECT_LT(planner.extract_path(start, DescentHorizon{cases[0].region, start, 0.0}).size(), whole.size());
 }
 
 TEST(EStar, EnclosedGoalIsUnreachable) {

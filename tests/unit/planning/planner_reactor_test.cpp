@@ -2,6 +2,7 @@
 // controller makes of them.
 #include "formation/planning/planner_reactor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -86,12 +87,17 @@ TEST(PlannerReactor, DrivesTowardsTheDoorAndReportsItsPlans) {
   ASSERT_EQ(a.status, AttractionStatus::kDriving);
   const PlannerStatus& st = planner.status();
   EXPECT_TRUE(st.plan_valid);
-  ASSERT_FALSE(st.global_path.empty());
+  const std::vector<Eigen::Vector2d> global_path = planner.plan_path_world_m();
+  ASSERT_FALSE(global_path.empty());
   ASSERT_FALSE(st.local_path.empty());
-  EXPECT_EQ(st.global_path.back(), Eigen::Vector2d(20.0, 0.0));
+  EXPECT_EQ(global_path.back(), Eigen::Vector2d(20.0, 0.0));
+  // The path ahead, which the local level reads, is the whole path's beginning.
+  ASSERT_FALSE(st.global_path_ahead.empty());
+  ASSERT_LT(st.global_path_ahead.size(), global_path.size());
+  EXPECT_TRUE(std::equal(st.global_path_ahead.begin(), st.global_path_ahead.end(), global_path.begin()));
   // The global path crosses the wall through the door.
   bool through_door = false;
-  for (const Eigen::Vector2d& p : st.global_path) {
+  for (const Eigen::Vector2d& p : global_path) {
     if (p.x() > 10.0 && p.x() < 10.2) through_door |= p.y() > 0.2 && p.y() < 1.8;
   }
   EXPECT_TRUE(through_door);
@@ -119,7 +125,7 @@ TEST(PlannerReactor, ObstacleAcrossThePathCausesAReplan) {
   }
   EXPECT_GE(planner.status().replans, 1u);
   EXPECT_TRUE(planner.status().plan_valid);
-  for (const Eigen::Vector2d& p : planner.status().global_path) {
+  for (const Eigen::Vector2d& p : planner.plan_path_world_m()) {
     EXPECT_FALSE(p.x() > 14.0 && p.x() < 14.6 && p.y() > -1.0 && p.y() < 1.2) << p.transpose();
   }
 }

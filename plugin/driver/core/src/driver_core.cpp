@@ -173,7 +173,7 @@ DriverCycle DriverCore::run_cycle(double now_s) {
     result.status = cycle_.attraction_status();
     result.goal_reached = result.status == AttractionStatus::kGoalReached;
     if (const std::optional<PlanView> plan = cycle_.plan()) {
-      result.waypoints_world_m = *plan->path_world_m;
+      result.waypoints_world_m = cycle_.plan_path_world_m();
       result.plan_valid = plan->valid;
     }
   }

@@ -193,11 +193,16 @@ Eigen::Vector2d EStarPlanner::gradient_at(const Eigen::Vector2d& p_cells) const 
   return weight > 0.0 ? Eigen::Vector2d(sum / weight) : Eigen::Vector2d::Zero();
 }
 
-std::vector<Eigen::Vector2d> EStarPlanner::extract_path(const Eigen::Vector2d& start_world_m) const {
-  std::vector<Eigen::Vector2d> path;
-  if (!goal_world_m_) return path;
+bool EStarPlanner::reaches_goal(const Eigen::Vector2d& start_world_m) const {
   const CellIndex start = geometry_.cell_of(start_world_m);
-  if (!geometry_.contains(start) || !std::isfinite(value(start))) return path;
+  return goal_world_m_ && geometry_.contains(start) && std::isfinite(value(start));
+}
+
+std::vector<Eigen::Vector2d> EStarPlanner::extract_path(const Eigen::Vector2d& start_world_m,
+                                                        const std::optional<DescentHorizon>& horizon) const {
+  std::vector<Eigen::Vector2d> path;
+  if (!reaches_goal(start_world_m)) return path;
+  const CellIndex start = geometry_.cell_of(start_world_m);
   const double h = geometry_.resolution_m;
   const double step_m = options_.descent_step_cells * h;
   Eigen::Vector2d p = start_world_m;
@@ -229,6 +234,10 @@ std::vector<Eigen::Vector2d> EStarPlanner::extract_path(const Eigen::Vector2d& s
     }
     p = next;
     path.push_back(p);
+    if (horizon && !horizon->region_world_m.contains(p) &&
+        (p - horizon->from_world_m).norm() >= horizon->min_distance_m) {
+      return path;
+    }
   }
   // From inside the seed disk the goal is in plain sight.
   path.push_back(*goal_world_m_);

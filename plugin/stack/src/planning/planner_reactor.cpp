@@ -26,6 +26,7 @@ void PlannerReactor::set_goal(const Eigen::Vector2d& goal_world_m) {
   goal_error_.reset();
   progress_anchor_s_.reset();
   status_ = PlannerStatus{};
+  plan_start_world_m_.reset();
   const GridGeometry& g = global_map_.geometry();
   const CellIndex cell = g.cell_of(goal_world_m);
   if (!goal_world_m.allFinite() || !g.contains(cell)) {
@@ -53,6 +54,30 @@ void PlannerReactor::clear_goal() {
   goal_world_m_.reset();
   goal_error_.reset();
   status_ = PlannerStatus{};
+  plan_start_world_m_.reset();
+}
+
+std::vector<Eigen::Vector2d> PlannerReactor::plan_path_world_m() const {
+  if (!plan_start_world_m_) return {};
+  return estar_.extract_path(*plan_start_world_m_);
+}
+
+// A replan: a cell that became blocked lies on the plan being followed, or next to it. The
+// plan is the one E* gave before hearing of the change.
+bool PlannerReactor::change_blocks_plan() const {
+  if (!status_.plan_valid) return false;
+  const auto blocked = [&](const CellIndex& c) { return global_map_.blocked(c); };
+  if (std::none_of(changed_.begin(), changed_.end(), blocked)) return false;
+  const GridGeometry& g = global_map_.geometry();
+  const std::vector<Eigen::Vector2d> path = plan_path_world_m();
+  for (const CellIndex& c : changed_) {
+    if (!blocked(c)) continue;
+    for (const Eigen::Vector2d& q : path) {
+      const CellIndex on_path = g.cell_of(q);
+      if (std::abs(on_path.x - c.x) <= 1 && std::abs(on_path.y - c.y) <= 1) return true;
+    }
+  }
+  return false;
 }
 
 Attraction PlannerReactor::stop(AttractionStatus status) {
@@ -62,20 +87,24 @@ Attraction PlannerReactor::stop(AttractionStatus status) {
   return attraction;
 }
 
-// The local goal: the last point of the global path inside the window shrunk by the
-// margin, moved back along the path to a cell the local map leaves free.
-void PlannerReactor::update_local_goal(const Eigen::Vector2d& leader_world_m) {
+// Where the local goal may lie: the window shrunk by the margin, world [m].
+Eigen::AlignedBox2d PlannerReactor::local_goal_region() const {
   const RollingWindow& window = local_map_.window();
   const double r = window.resolution_m();
   const Eigen::Vector2d low = r * Eigen::Vector2d(window.min_cell().x, window.min_cell().y) +
                               Eigen::Vector2d::Constant(options_.local_goal_margin_m);
   const Eigen::Vector2d high = low + Eigen::Vector2d::Constant(window.size() * r - 2.0 * options_.local_goal_margin_m);
-  const auto inside = [&](const Eigen::Vector2d& p) {
-    return p.x() >= low.x() && p.y() >= low.y() && p.x() <= high.x() && p.y() <= high.y();
-  };
-  const std::vector<Eigen::Vector2d>& path = status_.global_path;
+  return Eigen::AlignedBox2d(low, high);
+}
+
+// The local goal: the last point of the global path inside the goal region, moved back
+// along the path to a cell the local map leaves free.
+void PlannerReactor::update_local_goal(const Eigen::Vector2d& leader_world_m) {
+  const RollingWindow& window = local_map_.window();
+  const Eigen::AlignedBox2d region = local_goal_region();
+  const std::vector<Eigen::Vector2d>& path = status_.global_path_ahead;
   std::size_t last = 0;
-  while (last + 1 < path.size() && inside(path[last + 1])) ++last;
+  while (last + 1 < path.size() && region.contains(path[last + 1])) ++last;
   std::optional<Eigen::Vector2d> candidate;
   for (std::size_t k = last + 1; k-- > 0;) {
     if (!local_map_.blocked(window.cell_of(path[k])) || k == 0) {
@@ -100,7 +129,8 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
 
   if ((p - *goal_world_m_).norm() <= options_.goal_tolerance_m) {
     progress_anchor_s_.reset();
-    status_.global_path.clear();
+    plan_start_world_m_.reset();
+    status_.global_path_ahead.clear();
     status_.local_path.clear();
     return stop(AttractionStatus::kGoalReached);
   }
@@ -119,18 +149,16 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   // Global level: what a new scan shows goes into the map; E* repairs only what changed.
   changed_.clear();
   if (scan_is_new) global_map_.integrate(*scan, T_world_leader, &changed_);
+  if (change_blocks_plan()) ++status_.replans;
+  for (const CellIndex& c : changed_) estar_.set_cost(c, global_map_.cost(c));
+  // Until this cycle plans, there is no plan to show: E* may have changed under the last.
+  plan_start_world_m_.reset();
+  status_.global_path_ahead.clear();
   const GridGeometry& g = global_map_.geometry();
-  bool path_blocked = false;
-  for (const CellIndex& c : changed_) {
-    estar_.set_cost(c, global_map_.cost(c));
-    if (!global_map_.blocked(c)) continue;
-    for (const Eigen::Vector2d& q : status_.global_path) {
-      const CellIndex on_path = g.cell_of(q);
-      path_blocked |= std::abs(on_path.x - c.x) <= 1 && std::abs(on_path.y - c.y) <= 1;
-    }
+  if (!g.contains(g.cell_of(p))) {
+    status_.plan_valid = false;
+    return stop(AttractionStatus::kGoalUnreachable);
   }
-  if (path_blocked && status_.plan_valid) ++status_.replans;
-  if (!g.contains(g.cell_of(p))) return stop(AttractionStatus::kGoalUnreachable);
   if (global_map_.blocked(g.cell_of(*goal_world_m_))) {
     status_.plan_valid = false;
     return stop(AttractionStatus::kGoalInObstacle);
@@ -152,9 +180,9 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
     }
   }
   status_.estar_cells_expanded = estar_.repair_until(plan_start);
-  status_.global_path = estar_.extract_path(plan_start);
-  status_.plan_valid = !status_.global_path.empty();
+  status_.plan_valid = estar_.reaches_goal(plan_start);
   if (!status_.plan_valid) return stop(AttractionStatus::kGoalUnreachable);
+  plan_start_world_m_ = plan_start;
 
   // Stuck: no progress of stuck_distance_m within stuck_time_s.
   if (!progress_anchor_s_ || (p - progress_anchor_m_).norm() >= options_.stuck_distance_m) {
@@ -179,6 +207,10 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   }
   if (scan_is_new) local_map_.integrate(*scan, T_world_leader, &changed_);
   dstar_.cells_changed(changed_);
+  // The local goal and ND look at the global path only this far (local_goal_region, the
+  // lookahead): E* descends no further.
+  status_.global_path_ahead =
+      estar_.extract_path(plan_start, DescentHorizon{local_goal_region(), p, options_.lookahead_m});
   update_local_goal(p);
   status_.local_path.clear();
   if (status_.local_goal) {
@@ -189,7 +221,8 @@ Attraction PlannerReactor::compute(const RobotState& leader, const LaserScan* sc
   // The reactive step aims at the point of the local path one lookahead ahead (the
   // global path when the local level found none: the leader may be inside an inflated
   // zone, where ND still keeps it off the obstacles).
-  const std::vector<Eigen::Vector2d>& path = status_.local_path.empty() ? status_.global_path : status_.local_path;
+  const std::vector<Eigen::Vector2d>& path =
+      status_.local_path.empty() ? status_.global_path_ahead : status_.local_path;
   Eigen::Vector2d target = path.back();
   for (const Eigen::Vector2d& q : path) {
     if ((q - p).norm() >= options_.lookahead_m) {

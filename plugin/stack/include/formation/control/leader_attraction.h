@@ -38,15 +38,12 @@ struct Attraction {
 };
 
 /// The global plan an attraction source follows, as callers show it (reports, the Player
-/// driver's planner interface). The path is the source's own, valid until its next
-/// compute().
+/// driver's planner interface); its waypoints come from LeaderAttraction::plan_path_world_m().
 struct PlanView {
   /// Whether the last cycle had a path from the leader to the goal.
   bool valid = false;
   /// How many times the plan was repaired because a cell on or beside it became blocked.
   std::size_t replans = 0;
-  /// Waypoints from the leader to the goal, world [m].
-  const std::vector<Eigen::Vector2d>* path_world_m = nullptr;
 };
 
 /// The source of the leader's goal force G_L (paper, eq. 6). An interface so that the
@@ -67,6 +64,10 @@ class LeaderAttraction {
 
   /// The plan the source follows, or nullopt for a source that does not plan.
   virtual std::optional<PlanView> plan() const { return std::nullopt; }
+  /// The plan's waypoints from the leader to the goal, world [m], as of the last compute();
+  /// empty without a valid plan. Worked out on each call, so callers ask only when they
+  /// show it.
+  virtual std::vector<Eigen::Vector2d> plan_path_world_m() const { return {}; }
 
   /// For a source that plans and has a goal: where its way from `leader_world_m` (world
   /// [m]) to the goal is narrowest, or why there is none. Costly (it searches the whole

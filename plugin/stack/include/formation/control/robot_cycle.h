@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "formation/control/control_cycle_config.h"
 #include "formation/control/formation_controller.h"
@@ -31,6 +32,10 @@ class RobotCycle {
   AttractionStatus attraction_status() const { return status_; }
   /// The leader's plan, when its source plans.
   std::optional<PlanView> plan() const { return attraction_ ? attraction_->plan() : std::nullopt; }
+  /// The leader's plan's waypoints, world [m] (LeaderAttraction::plan_path_world_m).
+  std::vector<Eigen::Vector2d> plan_path_world_m() const {
+    return attraction_ ? attraction_->plan_path_world_m() : std::vector<Eigen::Vector2d>{};
+  }
   const FormationController& controller() const { return controller_; }
   const ControlOutput& output() const { return output_; }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "formation/planning/grid_geometry.h"
 #include "formation/planning/indexed_min_heap.h"
@@ -21,6 +22,16 @@ struct EStarOptions {
   double exact_seed_radius_cells = 6.0;
   /// Path extraction: length of one gradient-descent step, in cells, > 0.
   double descent_step_cells = 0.5;
+};
+
+/// Where a path descent may end before the goal, for a caller that looks at the path only
+/// near the robot: at the first waypoint after the start that lies outside `region_world_m`
+/// (closed) and at least `min_distance_m` from `from_world_m` (world [m]). The waypoints up
+/// to there are those of the whole path.
+struct DescentHorizon {
+  Eigen::AlignedBox2d region_world_m;
+  Eigen::Vector2d from_world_m = Eigen::Vector2d::Zero();
+  double min_distance_m = 0.0;
 };
 
 /// E*, Philippsen's interpolated and dynamically replanning navigation function, on a
@@ -73,11 +84,17 @@ class EStarPlanner {
   /// True when nothing is waiting to be propagated.
   bool fully_consistent() const;
 
+  /// True when a path leads from `start_world_m` (world [m]) to the goal: the goal is set
+  /// and the start's cell is inside the grid with a finite value. Call after
+  /// repair_until(start).
+  bool reaches_goal(const Eigen::Vector2d& start_world_m) const;
   /// Follows the gradient of the navigation function from `start_world_m` to the goal;
   /// returns waypoints in world [m], from the start to the goal, about descent_step_cells
-  /// apart, or an empty list when the start's cell is blocked or cannot reach the goal.
-  /// Call after repair_until(start).
-  std::vector<Eigen::Vector2d> extract_path(const Eigen::Vector2d& start_world_m) const;
+  /// apart, or an empty list when !reaches_goal(start). With a `horizon`, the waypoints end
+  /// at the horizon's first waypoint past it, or at the goal if that comes first. Call
+  /// after repair_until(start).
+  std::vector<Eigen::Vector2d> extract_path(const Eigen::Vector2d& start_world_m,
+                                            const std::optional<DescentHorizon>& horizon = std::nullopt) const;
 
  private:
   void reset_values();

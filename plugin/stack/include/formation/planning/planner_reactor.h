@@ -29,8 +29,10 @@ struct PlannerStatus {
   std::size_t replans = 0;
   std::size_t estar_cells_expanded = 0;
   std::size_t dstar_cells_expanded = 0;
-  /// World frame [m].
-  std::vector<Eigen::Vector2d> global_path;
+  /// E*'s path from the leader, world [m], as far as the local level and ND look at it:
+  /// past the window's goal region and the lookahead, or to the goal. The whole path is
+  /// PlannerReactor::plan_path_world_m().
+  std::vector<Eigen::Vector2d> global_path_ahead;
   std::vector<Eigen::Vector2d> local_path;
   std::optional<Eigen::Vector2d> local_goal;
   /// The point ND aimed at, world [m].
@@ -54,9 +56,8 @@ class PlannerReactor final : public LeaderAttraction {
   void set_goal(const Eigen::Vector2d& goal_world_m) override;
   void clear_goal() override;
   Attraction compute(const RobotState& leader, const LaserScan* scan, double now_s) override;
-  std::optional<PlanView> plan() const override {
-    return PlanView{status_.plan_valid, status_.replans, &status_.global_path};
-  }
+  std::optional<PlanView> plan() const override { return PlanView{status_.plan_valid, status_.replans}; }
+  std::vector<Eigen::Vector2d> plan_path_world_m() const override;
   /// On the global map as it is now (the prior and what the scans added), before inflation.
   std::optional<PlanBlockage> diagnose_blockage(const Eigen::Vector2d& leader_world_m) const override;
 
@@ -67,6 +68,8 @@ class PlannerReactor final : public LeaderAttraction {
 
  private:
   Attraction stop(AttractionStatus status);
+  bool change_blocks_plan() const;
+  Eigen::AlignedBox2d local_goal_region() const;
   void update_local_goal(const Eigen::Vector2d& leader_world_m);
 
   PlannerReactorOptions options_;
@@ -78,6 +81,9 @@ class PlannerReactor final : public LeaderAttraction {
   std::optional<Eigen::Vector2d> goal_world_m_;
   std::optional<AttractionStatus> goal_error_;
   PlannerStatus status_;
+  // Where the plan of the last cycle that planned starts, world [m]; reset when E* has
+  // changed since, or there is no plan.
+  std::optional<Eigen::Vector2d> plan_start_world_m_;
   ScanPoints scan_points_;
   HeldScan held_scan_;
   std::vector<CellIndex> changed_;
