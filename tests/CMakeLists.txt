@@ -49,6 +49,7 @@ if(FORMATION_BUILD_TESTS)
     unit/planning/estar_planner_test.cpp
     unit/planning/distance_transform_test.cpp
     unit/planning/inflation_test.cpp
+    unit/planning/grid_traversal_test.cpp
     unit/planning/dstar_lite_test.cpp
     unit/planning/nearness_diagram_test.cpp
     unit/planning/planner_reactor_test.cpp)

@@ -48,32 +48,20 @@ double GridWorld::ray_distance_m(const Eigen::Vector2d& origin_world_m, const Ei
   const Eigen::Vector2d entry = origin_world_m + (t_enter + nudge) * direction_world;
   const double length = t_exit - t_enter - nudge;
   double hit = kInfinity;  // from the entry point [m]
-  formation::traverse_cells(
-      geometry_.origin_world_m, r * kBlockCells, entry, direction_world, length,
-      [&](const formation::CellIndex& block, double t_block_m) {
-        if (block.x < 0 || block.y < 0 || block.x >= block_columns_ || block.y >= block_rows_) return false;
-        if (block_occupied_[block.y * block_columns_ + block.x] == 0) return true;
-        // Cell by cell through this block. The walk starts on the block's boundary, where
-        // rounding may place its first cell in the block before: only a cell outside the
-        // block after one inside ends it (or two outside before any inside).
-        bool inside = false, done = false;
-        int outside = 0;
-        formation::traverse_cells(geometry_.origin_world_m, r, entry + t_block_m * direction_world, direction_world,
-                                  length - t_block_m, [&](const formation::CellIndex& c, double t_m) {
-                                    const bool in_block = c.x >= 0 && c.y >= 0 && c.x / kBlockCells == block.x &&
-                                                          c.y / kBlockCells == block.y;
-                                    if (!in_block) return !inside && ++outside < 3;
-                                    inside = true;
-                                    if (!geometry_.contains(c)) {
-                                      done = true;
-                                      return false;
-                                    }
-                                    if (occupied_[geometry_.linear(c)] == 0) return true;
-                                    hit = t_block_m + t_m;
-                                    done = true;
-                                    return false;
-                                  });
-        return !done;
+  formation::traverse_marked_blocks(
+      geometry_.origin_world_m, r, kBlockCells, entry, direction_world, length,
+      [&](const formation::CellIndex& block) {
+        if (block.x < 0 || block.y < 0 || block.x >= block_columns_ || block.y >= block_rows_) {
+          return formation::BlockWalk::kStop;
+        }
+        return block_occupied_[block.y * block_columns_ + block.x] == 0 ? formation::BlockWalk::kSkip
+                                                                        : formation::BlockWalk::kCells;
+      },
+      [&](const formation::CellIndex& c, double t_m) {
+        if (!geometry_.contains(c)) return false;
+        if (occupied_[geometry_.linear(c)] == 0) return true;
+        hit = t_m;
+        return false;
       });
   hit += t_enter + nudge;
   // A hit computed from a nudged entry at the map's edge is the edge itself.

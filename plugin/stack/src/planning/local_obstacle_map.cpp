@@ -11,13 +11,18 @@ namespace formation {
 LocalObstacleMap::LocalObstacleMap(int size_cells, double resolution_m, const InflationProfile& inflation)
     : window_(size_cells, resolution_m),
       field_(inflation, resolution_m, window_.slot_count()),
-      occupied_(window_.slot_count(), 0) {}
+      occupied_(window_.slot_count(), 0),
+      block_shift_(size_cells % 8 == 0 ? 3 : size_cells % 4 == 0 ? 2 : size_cells % 2 == 0 ? 1 : 0),
+      block_window_(size_cells >> block_shift_, resolution_m * (1 << block_shift_)),
+      occupied_in_block_(block_window_.slot_count(), 0) {}
 
 void LocalObstacleMap::set_occupied(const CellIndex& c, bool occupied, std::vector<CellIndex>* changed) {
   if (!window_.contains(c)) return;
   std::uint8_t& state = occupied_[window_.slot(c)];
   if ((state != 0) == occupied) return;
   state = occupied ? 1 : 0;
+  std::uint16_t& in_block = occupied_in_block_[block_window_.slot(block_of(c))];
+  in_block = occupied ? in_block + 1 : in_block - 1;
   field_.spread(
       c, occupied,
       [this](const CellIndex& n) { return window_.contains(n) ? window_.slot(n) : InflationField::kNoSlot; },
@@ -58,6 +63,7 @@ void LocalObstacleMap::move_to(const CellIndex& min_cell, std::vector<CellIndex>
   // The slots of the cells that left now hold the cells that enter: they are free, and
   // grown into by the obstacles that stayed, whose disks are spread over them alone.
   window_ = next;
+  block_window_.set_min_cell(block_of(min_cell));
   for_each_cell_outside(min_cell, old_min, n, [&](const CellIndex& c) {
     const std::size_t slot = window_.slot(c);
     occupied_[slot] = 0;
@@ -92,23 +98,39 @@ void LocalObstacleMap::move_to(const CellIndex& min_cell, std::vector<CellIndex>
 
 void LocalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_robot,
                                  std::vector<CellIndex>* changed) {
-  for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) {
-    const CellIndex hit_cell = window_.cell_of(ray.origin_world_m + ray.length_m * ray.direction_world);
-    // Clear the cells the beam crossed, stopping a cell short of the return so a wall
-    // seen at a grazing angle is not erased by its own beams.
-    const double clear_until = ray.ends_on_return ? ray.length_m - 1.5 * window_.resolution_m() : ray.length_m;
-    if (clear_until > 0.0) {
-      // The rolling window's cells are anchored at the world origin.
-      traverse_cells(Eigen::Vector2d::Zero(), window_.resolution_m(), ray.origin_world_m, ray.direction_world,
-                     clear_until, [&](const CellIndex& c, double) {
-                       if (!window_.contains(c)) return false;
-                       // Most cells a beam crosses are free already: test before the call.
-                       if (c != hit_cell && occupied_[window_.slot(c)] != 0) set_occupied(c, false, changed);
-                       return true;
-                     });
-    }
-    if (ray.ends_on_return) set_occupied(hit_cell, true, changed);
-  });
+  for_each_scan_ray(scan, T_world_robot, [&](const ScanRay& ray) { integrate(ray, changed); });
+}
+
+void LocalObstacleMap::integrate(const ScanRay& ray, std::vector<CellIndex>* changed) {
+  const CellIndex hit_cell = window_.cell_of(ray.origin_world_m + ray.length_m * ray.direction_world);
+  // Clear the cells the beam crossed, stopping a cell short of the return so a wall
+  // seen at a grazing angle is not erased by its own beams.
+  const double clear_until = ray.ends_on_return ? ray.length_m - 1.5 * window_.resolution_m() : ray.length_m;
+  // A beam from outside the window clears nothing in it; one from inside stops where it
+  // leaves, and once out it stays out.
+  if (clear_until > 0.0 && window_.contains(window_.cell_of(ray.origin_world_m))) {
+    const CellIndex first_block = block_window_.min_cell();
+    const CellIndex last_block = block_of({window_.min_cell().x + window_.size() - 1,
+                                           window_.min_cell().y + window_.size() - 1});
+    // Most cells a beam crosses are free already, and most blocks hold no occupied cell.
+    // The rolling window's cells are anchored at the world origin.
+    traverse_marked_blocks(
+        Eigen::Vector2d::Zero(), window_.resolution_m(), 1 << block_shift_, ray.origin_world_m,
+        ray.direction_world, clear_until,
+        [&](const CellIndex& block) {
+          if (block.x < first_block.x || block.y < first_block.y || block.x > last_block.x ||
+              block.y > last_block.y) {
+            return BlockWalk::kStop;
+          }
+          return occupied_in_block_[block_window_.slot(block)] != 0 ? BlockWalk::kCells : BlockWalk::kSkip;
+        },
+        [&](const CellIndex& c, double) {
+          if (!window_.contains(c)) return false;
+          if (c != hit_cell && occupied_[window_.slot(c)] != 0) set_occupied(c, false, changed);
+          return true;
+        });
+  }
+  if (ray.ends_on_return) set_occupied(hit_cell, true, changed);
 }
 
 }  // namespace formation

@@ -47,4 +47,46 @@ void traverse_cells(const Eigen::Vector2d& grid_origin_m, double resolution_m, c
   }
 }
 
+/// What a block walk does in one block of cells (traverse_marked_blocks).
+enum class BlockWalk {
+  kSkip,   ///< nothing to visit in this block: pass it in one step
+  kCells,  ///< visit its cells
+  kStop,   ///< end the walk
+};
+
+/// traverse_cells through the cells of the blocks that hold something to visit. The grid's
+/// cells are grouped in square blocks of `block_cells` x `block_cells`, block (0, 0) being
+/// cells [0, block_cells)^2. The segment walks blocks, asks `walk(block)` what to do in
+/// each, and walks cell by cell through those that say kCells; `visit(cell, t_enter_m)` as
+/// in traverse_cells, returning false to stop. The cells visited in a block are those
+/// traverse_cells visits there, but for a segment within rounding of a cell's corner or
+/// ending within rounding of a cell's boundary.
+template <typename Walk, typename Visit>
+void traverse_marked_blocks(const Eigen::Vector2d& grid_origin_m, double resolution_m, int block_cells,
+                            const Eigen::Vector2d& from_world_m, const Eigen::Vector2d& direction, double length_m,
+                            const Walk& walk, const Visit& visit) {
+  traverse_cells(grid_origin_m, resolution_m * block_cells, from_world_m, direction, length_m,
+                 [&](const CellIndex& block, double t_block_m) {
+                   const BlockWalk what = walk(block);
+                   if (what != BlockWalk::kCells) return what == BlockWalk::kSkip;
+                   // Cell by cell through this block. The walk starts on the block's boundary,
+                   // where rounding may place its first cell in the block before: only a cell
+                   // outside the block after one inside ends it (or two outside before any inside).
+                   bool inside = false, stopped = false;
+                   int outside = 0;
+                   const CellIndex low{block.x * block_cells, block.y * block_cells};
+                   traverse_cells(grid_origin_m, resolution_m, from_world_m + t_block_m * direction, direction,
+                                  length_m - t_block_m, [&](const CellIndex& c, double t_m) {
+                                    const bool in_block = c.x >= low.x && c.x < low.x + block_cells && c.y >= low.y &&
+                                                          c.y < low.y + block_cells;
+                                    if (!in_block) return !inside && ++outside < 3;
+                                    inside = true;
+                                    if (visit(c, t_block_m + t_m)) return true;
+                                    stopped = true;
+                                    return false;
+                                  });
+                   return !stopped;
+                 });
+}
+
 }  // namespace formation

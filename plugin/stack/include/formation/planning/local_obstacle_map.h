@@ -7,6 +7,7 @@
 #include "formation/common/pose2.h"
 #include "formation/planning/inflation.h"
 #include "formation/planning/rolling_window.h"
+#include "formation/planning/scan_rays.h"
 
 namespace formation {
 
@@ -41,14 +42,29 @@ class LocalObstacleMap {
   /// Integrates one scan taken at T_world_robot; `changed` receives the cells whose cost
   /// changed.
   void integrate(const LaserScan& scan, const Pose2& T_world_robot, std::vector<CellIndex>* changed);
+  /// Integrates one beam of a scan (for_each_scan_ray), the same way.
+  void integrate(const ScanRay& ray, std::vector<CellIndex>* changed);
 
   /// Marks one world cell (inside the window) occupied or free.
   void set_occupied(const CellIndex& world_cell, bool occupied, std::vector<CellIndex>* changed);
 
  private:
+  // The world block (blocks of 2^block_shift_ cells a side) that holds a world cell.
+  CellIndex block_of(const CellIndex& world_cell) const {
+    return {world_cell.x >> block_shift_, world_cell.y >> block_shift_};
+  }
+
   RollingWindow window_;
   InflationField field_;
   std::vector<std::uint8_t> occupied_;
+  // Beams walk blocks of 8 x 8 cells (or the largest power of two below 8 that divides
+  // the window), and cell by cell only through blocks with an occupied cell. The blocks'
+  // counts roll as the cells do, on a window of blocks: the world block holding the
+  // window's min cell at its min, so that each world block shares its slot with those of
+  // its cells.
+  int block_shift_ = 0;
+  RollingWindow block_window_;
+  std::vector<std::uint16_t> occupied_in_block_;  // by block_window_'s slots
 };
 
 }  // namespace formation
