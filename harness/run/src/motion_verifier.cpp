@@ -60,7 +60,9 @@ void MotionVerifier::check_step(const std::vector<OrientedBox>& before, const st
     const bool measure =
         exhaustive_ || exact_clearances || walls.lower_m() <= 0.0 || walls.lower_m() <= figures.min_clearance_m;
     if (measure) {
-      walls = Bound{collision_.clearance_m(after[k]), 0.0};
+      // The clearance is below the one measured last plus the motion since (with a
+      // millimetre for FCL's tolerance), which spares FCL the walls farther than that.
+      walls = Bound{collision_.clearance_m(after[k], walls.measured_m + walls.moved_since_m + 1e-3), 0.0};
       ++exact_queries_;
     } else {
       ++skipped_queries_;

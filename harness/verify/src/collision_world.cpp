@@ -131,10 +131,21 @@ CollisionWorld::~CollisionWorld() = default;
 std::size_t CollisionWorld::wall_box_count() const { return impl_->walls.size(); }
 
 double CollisionWorld::clearance_m(const OrientedBox& footprint) const {
+  return clearance_m(footprint, std::numeric_limits<double>::max());
+}
+
+double CollisionWorld::clearance_m(const OrientedBox& footprint, double below_m) const {
   if (impl_->walls.empty()) return std::numeric_limits<double>::infinity();
   fcl::CollisionObjectd robot(footprint_geometry(footprint), to_transform(footprint.T_world_box, 0.5 * kFootprintHeight_m));
+  // A distance result starts at its bound: the tree's walk skips the boxes whose AABBs are
+  // farther, and the minimum over the rest is the minimum over all.
   fcl::DefaultDistanceData<double> data;
+  data.result.min_distance = below_m;
   impl_->manager.distance(&robot, &data, fcl::DefaultDistanceFunction);
+  if (!(data.result.min_distance < below_m)) {
+    if (below_m == std::numeric_limits<double>::max()) return std::max(0.0, data.result.min_distance);
+    return clearance_m(footprint);
+  }
   return std::max(0.0, data.result.min_distance);
 }
 

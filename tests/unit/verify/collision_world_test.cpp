@@ -4,6 +4,7 @@
 #include "harness/verify/collision_world.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,26 @@ TEST(CollisionWorld, ClearanceToTheNearestWall) {
   // Beside the thin wall: 4.5 - 0.255 from x = 4.745 to 5.
   EXPECT_NEAR(world.clearance_m(pioneer_at(formation::Pose2{{4.5, 2.0}, 0.0})), 5.0 - 4.5 - 0.255, 1e-9);
   EXPECT_EQ(world.clearance_m(pioneer_at(formation::Pose2{{5.0, 2.0}, 0.0})), 0.0);  // overlapping
+}
+
+// Told a bound, the clearance is the one measured without: to the bit, whether the bound
+// is loose, tight or too low (then it is measured again without one).
+TEST(CollisionWorld, ClearanceBelowABoundIsTheClearance) {
+  formation::OccupancyMap map = map_with_walls();
+  std::mt19937 rng(9);
+  std::bernoulli_distribution clutter(0.01);
+  for (std::size_t i = 0; i < map.cells.size(); ++i) {
+    if (clutter(rng)) map.cells[i] = formation::CellOccupancy::kOccupied;
+  }
+  const CollisionWorld world(map, 1.0);
+  std::uniform_real_distribution<double> x(0.3, 9.7), y(0.3, 3.7), heading(-M_PI, M_PI), factor(0.0, 3.0);
+  for (int k = 0; k < 300; ++k) {
+    const OrientedBox footprint = pioneer_at(formation::Pose2{{x(rng), y(rng)}, heading(rng)});
+    const double clearance = world.clearance_m(footprint);
+    for (const double below : {clearance + 1e-3, clearance + 0.05, clearance * factor(rng) + 1e-6, 0.0}) {
+      EXPECT_EQ(world.clearance_m(footprint, below), clearance) << "pose " << k << ", bound " << below;
+    }
+  }
 }
 
 TEST(CollisionWorld, ContinuousCheckCatchesTunnellingThroughAThinWall) {

@@ -46,6 +46,11 @@ class CollisionWorld {
   /// Distance between the footprint and the nearest wall [m], 0 when they touch or
   /// overlap; +inf when the map has no walls.
   double clearance_m(const OrientedBox& footprint) const;
+  /// The same, told a distance the clearance is below [m] (one measured before, plus the
+  /// farthest the footprint has moved since): FCL then passes over the walls farther
+  /// than that. The answer is clearance_m(footprint)'s; when the bound proves too low it
+  /// is measured again without one.
+  double clearance_m(const OrientedBox& footprint, double below_m) const;
 
   /// Continuous check: does the footprint, moving from its pose to `end` (translation
   /// and rotation interpolated linearly), touch a wall on the way? Conservative
