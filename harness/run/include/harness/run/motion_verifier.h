@@ -21,9 +21,11 @@ namespace harness {
 /// once, less the farthest any point of the footprint has travelled since
 /// (sweep_reach_m), bounds the clearance from below; while that bound stays above the
 /// run's minimum so far and above zero, the step can neither touch nor set a new
-/// minimum, and the exact query is skipped. Verdicts and minima are those of querying at
-/// every step: `tests/unit/run/motion_verifier_test.cpp` compares the two on random
-/// recordings, and `Checking::kExhaustive` queries at every step, for a user to confirm.
+/// minimum, and the exact query is skipped. The same clearance plus the travel bounds it
+/// from above, which lets the query pass over the farther walls. Verdicts and minima are
+/// those of querying at every step: `tests/unit/run/motion_verifier_test.cpp` compares
+/// the two on random recordings, and `Checking::kExhaustive` queries at every step, for a
+/// user to confirm.
 class MotionVerifier {
  public:
   enum class Checking {
