@@ -2,6 +2,7 @@
 // they stay out of every header that other code includes.
 #include "formation/environment/outlier_filter.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <pcl/point_cloud.h>
@@ -30,6 +31,8 @@ struct OutlierFilter::Impl {
   pcl::PointCloud<Point>::Ptr cloud{new pcl::PointCloud<Point>};
   pcl::search::BruteForce<Point> brute_force{false};
   pcl::search::KdTree<Point> kd_tree{false};
+  pcl::search::BruteForce<Point> beside_search{false};
+  pcl::IndicesPtr beside{new pcl::Indices};
   pcl::Indices neighbours;
   std::vector<float> squared_distances;
   std::vector<float> mean_distances;
@@ -69,7 +72,25 @@ void OutlierFilter::filter(const std::vector<Eigen::Vector2d>& points_m,
     // pcl::RadiusOutlierRemoval: keep a point with at least min_neighbors other points
     // within radius_m (the search counts the point itself).
     const int wanted = options_.min_neighbors + 1;
+    // A return's neighbours are mostly the beams beside it. With brute force, the points
+    // up to `wanted` beams either side are searched first, and the whole cloud only when
+    // they hold too few: more points hold at least as many, so the verdict is the same.
+    const bool brute_force = count <= kBruteForceMaxPoints;
+    const auto enough_beside = [&](std::size_t k) {
+      const std::size_t side = static_cast<std::size_t>(wanted);
+      impl_->beside->clear();
+      for (std::size_t j = k > side ? k - side : 0; j < std::min(count, k + side + 1); ++j) {
+        impl_->beside->push_back(static_cast<pcl::index_t>(j));
+      }
+      impl_->beside_search.setInputCloud(impl_->cloud, impl_->beside);
+      return impl_->beside_search.radiusSearch(cloud[k], options_.radius_m, neighbours, squared,
+                                               static_cast<unsigned int>(wanted)) >= wanted;
+    };
     for (std::size_t k = 0; k < count; ++k) {
+      if (brute_force && enough_beside(k)) {
+        kept->push_back(k);
+        continue;
+      }
       const int found = searcher.radiusSearch(cloud[k], options_.radius_m, neighbours, squared,
                                               static_cast<unsigned int>(wanted));
       if (found >= wanted) kept->push_back(k);
