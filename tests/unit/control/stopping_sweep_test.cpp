@@ -1,6 +1,7 @@
 // The way to rest under one command, as the base follows it: latency, hold, stop, lag.
 #include "formation/control/stopping_sweep.h"
 
+#include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -32,6 +33,27 @@ TEST(StoppingSweep, AStraightStopTakesTheLatencyTheHoldTheBrakingAndTheLag) {
   quick.actuator_time_constant_s = 1e-6;
   EXPECT_TRUE(StoppingSweep(quick).clear(wall_across(front_m + 0.45 + kMargin_m + 0.01), steady, steady, steady, 0.1,
                                          0.3, kMargin_m));
+}
+
+// Points out of the way's reach change no verdict, however many: the straight stop
+// above with a ring of 600 points 2 to 4 m round the robot, and the wall's one point
+// in the way kept among them.
+TEST(StoppingSweep, PointsOutOfTheWaysReachChangeNothing) {
+  const RobotModel robot;
+  const StoppingSweep sweep(robot);
+  const double front_m = 0.5 * robot.footprint.length_m;
+  const VelocityCommand steady{0.5, 0.0};
+  std::vector<Eigen::Vector2d> ring;
+  for (int k = 0; k < 600; ++k) {
+    const double a = 2.0 * M_PI * k / 600.0, r = 2.0 + 2.0 * (k % 7) / 6.0;
+    ring.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  EXPECT_TRUE(sweep.clear(ring, steady, steady, steady, 0.1, 0.3, kMargin_m));
+  for (const double beyond_m : {0.01, -0.01}) {
+    std::vector<Eigen::Vector2d> points = ring;
+    points.insert(points.begin() + 300, Eigen::Vector2d(front_m + 0.525 + kMargin_m + beyond_m, 0.0));
+    EXPECT_EQ(sweep.clear(points, steady, steady, steady, 0.1, 0.3, kMargin_m), beyond_m > 0.0) << beyond_m;
+  }
 }
 
 // The command may take over at once, not only after the whole latency, and is replaced only

@@ -50,6 +50,9 @@ bool StoppingSweep::way_clear(const std::vector<Eigen::Vector2d>& points_robot_m
   const double reach_m = footprint.circumradius_m() + std::max(0.0, keep_m);
   const MotionLimits& limits = robot_.limits;
 
+  // The poses of the way, to rest or for kLongestWay_s, and the box their centres keep to.
+  std::vector<Pose2> way;
+  Eigen::Vector2d low = Eigen::Vector2d::Zero(), high = Eigen::Vector2d::Zero();
   Pose2 T_now_robot;
   VelocityCommand v = velocity;
   for (double t_s = 0.0; t_s < kLongestWay_s;) {
@@ -59,7 +62,7 @@ bool StoppingSweep::way_clear(const std::vector<Eigen::Vector2d>& points_robot_m
       target.angular_radps = towards_rest(command.angular_radps, limits.max_angular_accel_radps2 * (t_s - stop_from_s));
       if (target.linear_mps == 0.0 && target.angular_radps == 0.0 && std::abs(v.linear_mps) < kRestLinear_mps &&
           std::abs(v.angular_radps) < kRestAngular_radps) {
-        return true;
+        break;
       }
     }
     const double corner_speed_mps = std::abs(v.linear_mps) + std::abs(v.angular_radps) * footprint.circumradius_m();
@@ -67,10 +70,23 @@ bool StoppingSweep::way_clear(const std::vector<Eigen::Vector2d>& points_robot_m
     v = follow_command(robot_, v, target, dt_s);
     T_now_robot = integrate_unicycle(T_now_robot, v, dt_s);
     t_s += dt_s;
-    const RigidTransform2 now_robot = T_now_robot.rigid_transform();
-    for (const Eigen::Vector2d& p : points_robot_m) {
-      if ((p - T_now_robot.translation_m).squaredNorm() > reach_m * reach_m) continue;
-      if (box_distance_m(footprint, now_robot.inverse_transform_point(p)) < keep_m) return false;
+    way.push_back(T_now_robot);
+    low = low.cwiseMin(T_now_robot.translation_m);
+    high = high.cwiseMax(T_now_robot.translation_m);
+  }
+  // Only a point within reach of that box comes within reach of a pose (a nanometre
+  // added against rounding); most points are not, and are looked at once, not per pose.
+  std::vector<Eigen::Vector2d> near;
+  const double box_reach_m = reach_m + 1e-9;
+  for (const Eigen::Vector2d& p : points_robot_m) {
+    if ((p - p.cwiseMax(low).cwiseMin(high)).squaredNorm() <= box_reach_m * box_reach_m) near.push_back(p);
+  }
+  if (near.empty()) return true;
+  for (const Pose2& T_pose_robot : way) {
+    const RigidTransform2 pose_robot = T_pose_robot.rigid_transform();
+    for (const Eigen::Vector2d& p : near) {
+      if ((p - T_pose_robot.translation_m).squaredNorm() > reach_m * reach_m) continue;
+      if (box_distance_m(footprint, pose_robot.inverse_transform_point(p)) < keep_m) return false;
     }
   }
   return true;
