@@ -187,18 +187,28 @@ TEST(EStar, PathInFreeSpaceIsNearlyStraight) {
   EXPECT_LT(length, 1.02 * (goal - start).norm());
 }
 
-TEST(EStar, PathGoesAroundAWallThroughItsGap) {
-  GridGeometry g = free_grid(60);
-  EStarPlanner planner(g, EStarOptions{});
-  // A wall at x = 15 m (cells 30-31) with a gap at y in [24, 26) m.
-  for (int y = 0; y < 60; ++y) {
-    if (y >= 48 && y < 52) continue;
-    planner.set_blocked({30, y}, true);
-    planner.set_blocked({31, y}, true);
+// On 30 m x 30 m of 0.5 m cells, a wall at x = 15 m (cells 30-31) with a gap at y in
+// [24, 26) m, and E* repaired from a start on one side to a goal on the other.
+struct WallWithAGap {
+  WallWithAGap() : g(free_grid(60)), planner(g, EStarOptions{}) {
+    for (int y = 0; y < 60; ++y) {
+      if (y >= 48 && y < 52) continue;
+      planner.set_blocked({30, y}, true);
+      planner.set_blocked({31, y}, true);
+    }
+    planner.set_goal(goal);
+    planner.repair_until(start);
   }
-  const Eigen::Vector2d start(5.0, 5.0), goal(25.0, 5.0);
-  planner.set_goal(goal);
-  planner.repair_until(start);
+  GridGeometry g;
+  EStarPlanner planner;
+  const Eigen::Vector2d start{5.0, 5.0}, goal{25.0, 5.0};
+};
+
+TEST(EStar, PathGoesAroundAWallThroughItsGap) {
+  WallWithAGap scene;
+  const GridGeometry& g = scene.g;
+  const EStarPlanner& planner = scene.planner;
+  const Eigen::Vector2d start = scene.start, goal = scene.goal;
   const std::vector<Eigen::Vector2d> path = planner.extract_path(start);
   ASSERT_FALSE(path.empty());
   bool through_gap = false;
@@ -213,16 +223,9 @@ TEST(EStar, PathGoesAroundAWallThroughItsGap) {
 // A descent with a horizon is the whole path's beginning: it ends at the first waypoint
 // past the start that is outside the region and far enough from the robot, or at the goal.
 TEST(EStar, PathToAHorizonIsTheWholePathUpToItsFirstWaypointBeyond) {
-  GridGeometry g = free_grid(60);
-  EStarPlanner planner(g, EStarOptions{});
-  for (int y = 0; y < 60; ++y) {
-    if (y >= 48 && y < 52) continue;
-    planner.set_blocked({30, y}, true);
-    planner.set_blocked({31, y}, true);
-  }
-  const Eigen::Vector2d start(5.0, 5.0), goal(25.0, 5.0);
-  planner.set_goal(goal);
-  planner.repair_until(start);
+  WallWithAGap scene;
+  const EStarPlanner& planner = scene.planner;
+  const Eigen::Vector2d start = scene.start, goal = scene.goal;
   EXPECT_TRUE(planner.reaches_goal(start));
   const std::vector<Eigen::Vector2d> whole = planner.extract_path(start);
   struct Case {
