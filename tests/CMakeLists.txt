@@ -42,6 +42,7 @@ if(FORMATION_BUILD_TESTS)
     unit/control/pipeline_stages_test.cpp
     unit/control/stall_relief_test.cpp
     unit/control/stopping_sweep_test.cpp
+    unit/control/turn_round_test.cpp
     unit/control/recent_returns_test.cpp)
   formation_test(config_test unit/config/load_formation_config_test.cpp)
   formation_test(planning_test

@@ -74,6 +74,11 @@ controller:
     enabled: true
     trail_spacing_m: 0.1   # a trail keeps a teammate's position every this far
     trail_length_m: 10.0   # ... over this much of its way
+  turn_round:              # a follower whose force stays behind it turns round towards it
+    enabled: true
+    behind_deg: 135.0        # "behind": the force's bearing from the heading is above this
+    after_s: 2.0             # ... for this long
+    min_force_fraction: 0.1  # ... and the force is at least this part of max_total_force_N
   governor:
     braking_limit:         # speeds that stop the footprint short of every return, remembered return and teammate
       enabled: true

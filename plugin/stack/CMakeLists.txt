@@ -19,6 +19,7 @@ add_library(formation_stack SHARED
   src/control/safety_governor.cpp
   src/control/stall_relief.cpp
   src/control/stopping_sweep.cpp
+  src/control/turn_round.cpp
   src/control/structure_stage.cpp
   src/control/leader_attraction.cpp
   src/control/plan_blockage.cpp

@@ -247,6 +247,7 @@
       if (stop !== "none") facts += "; safe stop: " + stop;
       if (c.giving_way[j]) facts += "; giving way";
       if (c.stall_relief[j]) facts += "; stall relief";
+      if (c.turning_round[j]) facts += "; turning round";
       if (c.sweep_limited[j]) facts += "; slowed by the stopping sweep";
       readout.innerHTML = facts;
     }

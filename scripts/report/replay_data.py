@@ -105,7 +105,7 @@ def pack(metrics, rows, run_dir):
         per_robot = [{"time_ms": [], "structure_cN": [], "environment_cN": [], "attraction_cN": [], "total_cN": [],
                       "free_ahead_cm": [], "free_left_mrad": [], "free_right_mrad": [],
                       "returns_dcm": [], "segments_cm": [], "safe_stop": [], "giving_way": [], "stall_relief": [],
-                      "sweep_limited": []}
+                      "turning_round": [], "sweep_limited": []}
                      for _ in names]
         for c in diagnostics["cycle"]:
             r = per_robot[names.index(c["robot"])]
@@ -124,6 +124,7 @@ def pack(metrics, rows, run_dir):
             r["safe_stop"].append(stops.index(c["safe_stop"]))
             r["giving_way"].append(c["giving_way"])
             r["stall_relief"].append(c["stall_relief"])
+            r["turning_round"].append(c.get("turning_round", 0))
             r["sweep_limited"].append(c.get("sweep_limited", 0))
         doc["safe_stop_names"] = stops
         doc["cycles"] = per_robot

@@ -85,8 +85,8 @@ void append_people(std::string* out, const PeopleSample& people) {
 void append_cycle(std::string* out, const RobotCycleRecord& r, const std::vector<std::string>& names) {
   append(out, "{\"record\":\"cycle\",\"t\":%.3f,\"robot\":", r.time_s);
   append_quoted(out, names[r.robot]);
-  append(out, ",\"safe_stop\":\"%s\",\"giving_way\":%d,\"stall_relief\":%d", formation::to_string(r.safe_stop),
-         r.giving_way ? 1 : 0, r.stall_relief ? 1 : 0);
+  append(out, ",\"safe_stop\":\"%s\",\"giving_way\":%d,\"stall_relief\":%d,\"turning_round\":%d",
+         formation::to_string(r.safe_stop), r.giving_way ? 1 : 0, r.stall_relief ? 1 : 0, r.turning_round ? 1 : 0);
   append_vector(out, "structure_world_N", r.structure_world_N);
   append_vector(out, "environment_world_N", r.environment_world_N);
   append_vector(out, "attraction_world_N", r.attraction_world_N);

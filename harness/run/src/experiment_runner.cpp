@@ -30,6 +30,7 @@ RobotCycleRecord cycle_record(double now_s, formation::RobotIndex robot, const f
   r.safe_stop = diag.safe_stop;
   r.giving_way = diag.giving_way;
   r.stall_relief = diag.stall_relief;
+  r.turning_round = diag.turning_round;
   r.structure_world_N = diag.structure.total_world_N;
   r.environment_world_N = diag.environment_world_N;
   r.attraction_world_N = diag.is_leader ? diag.attraction.force_world_N : Eigen::Vector2d::Zero();

@@ -284,6 +284,28 @@ TEST(LoadFormationConfig, ReadsTheStallReliefOptions) {
   expect_rejected(with_stall("enabled: later"), {stall + "enabled", "later"});
 }
 
+TEST(LoadFormationConfig, ReadsTheTurnRoundOptions) {
+  const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
+  EXPECT_TRUE(defaults.controller.turn_round.enabled);
+  EXPECT_DOUBLE_EQ(defaults.controller.turn_round.behind_deg, 135.0);
+  EXPECT_DOUBLE_EQ(defaults.controller.turn_round.after_s, 2.0);
+  EXPECT_DOUBLE_EQ(defaults.controller.turn_round.min_force_fraction, 0.1);
+  const FormationConfig config = parse_formation_config(
+      with("controller: {turn_round: {enabled: false, behind_deg: 150, after_s: 3, min_force_fraction: 0.25}}\n"),
+      "team.yaml");
+  EXPECT_FALSE(config.controller.turn_round.enabled);
+  EXPECT_DOUBLE_EQ(config.controller.turn_round.behind_deg, 150.0);
+  EXPECT_DOUBLE_EQ(config.controller.turn_round.after_s, 3.0);
+  EXPECT_DOUBLE_EQ(config.controller.turn_round.min_force_fraction, 0.25);
+  const std::string turn = "controller.turn_round.";
+  const auto with_turn = [](const std::string& entry) { return with("controller: {turn_round: {" + entry + "}}\n"); };
+  expect_rejected(with_turn("behind_deg: 90"), {turn + "behind_deg", "must be in (90, 180)", "90"});
+  expect_rejected(with_turn("behind_deg: 180"), {turn + "behind_deg", "180"});
+  expect_rejected(with_turn("after_s: 0"), {turn + "after_s", "must be > 0"});
+  expect_rejected(with_turn("min_force_fraction: 1.5"), {turn + "min_force_fraction", "must be in [0, 1]", "1.5"});
+  expect_rejected(with_turn("behind: 120"), {turn + "behind", "unknown key"});
+}
+
 TEST(LoadFormationConfig, ReadsTheLinkDetourOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
   EXPECT_TRUE(defaults.controller.link_detour.enabled);

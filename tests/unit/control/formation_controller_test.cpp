@@ -9,6 +9,7 @@
 
 #include "formation/common/angle.h"
 #include "formation/config/load_formation_config.h"
+#include "formation/robot/base_response.h"
 #include "harness/sim/diff_drive_robot.h"
 #include "harness/sim/segment_world.h"
 #include "team_states.h"
@@ -206,6 +207,44 @@ TEST(FormationController, AFollowerPulledBackwardDoesNotReverseUnlessAllowed) {
       EXPECT_GE(slowest, -config.robot.limits.max_reverse_mps);
     } else {
       EXPECT_EQ(slowest, 0.0);
+    }
+  }
+}
+
+// 'left' half a metre behind its place, facing straight away from where its force pulls
+// it. Eq. 11 turns it by the force's lateral part, which is nothing: without the turn
+// round it never moves. With it, it turns round after the wait and takes its place. The
+// follower moves as commanded, cycle by cycle (0.1 s).
+TEST(TurnRound, AFollowerWithItsForceStraightBehindTurnsRoundAndTakesItsPlace) {
+  for (const bool turn_round : {true, false}) {
+    FormationConfig config = triangle_config();
+    config.controller.turn_round.enabled = turn_round;
+    auto team = team_at_rest(config, Pose2{}, 0.0);
+    const Eigen::Vector2d place = team[1]->T_world_robot.translation_m;
+    team[1]->T_world_robot = Pose2{place - Eigen::Vector2d(0.5, 0.0), 0.0};
+    const Eigen::Vector2d pull_world_N = first_cycle_with_an_empty_scan(config, 1, team, 0.0).diagnostics.total_world_N;
+    team[1]->T_world_robot.heading_rad = std::atan2(pull_world_N.y(), pull_world_N.x()) + M_PI;
+    FormationController controller(config, 1);
+    ControlOutput out;
+    bool turned = false;
+    for (int k = 0; k < 300; ++k) {
+      const double now = 0.1 * k;
+      for (auto& state : team) state->stamp_s = now;
+      const LaserScan scan = empty_scan(now);
+      controller.step(input_for(1, team, &scan, now), &out);
+      ASSERT_EQ(out.diagnostics.safe_stop, SafeStopReason::kNone) << k;
+      turned |= out.diagnostics.turning_round;
+      team[1]->T_world_robot = integrate_unicycle(team[1]->T_world_robot, out.command, 0.1);
+    }
+    const double heading_deg = std::abs(rad_to_deg(wrap_angle(team[1]->T_world_robot.heading_rad)));
+    if (turn_round) {
+      EXPECT_TRUE(turned);
+      EXPECT_LT(heading_deg, 45.0);
+      EXPECT_LT((team[1]->T_world_robot.translation_m - place).norm(), 0.2);
+    } else {
+      EXPECT_FALSE(turned);
+      EXPECT_GT(heading_deg, 135.0);
+      EXPECT_NEAR((team[1]->T_world_robot.translation_m - place).norm(), 0.5, 0.01);
     }
   }
 }

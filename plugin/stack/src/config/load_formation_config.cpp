@@ -305,6 +305,15 @@ void read_link_detour(const Context& ctx, const YAML::Node& node, LinkDetourOpti
   r.finish();
 }
 
+void read_turn_round(const Context& ctx, const YAML::Node& node, TurnRoundOptions* t) {
+  MapReader r(ctx, node, "controller.turn_round");
+  t->enabled = r.boolean("enabled", t->enabled);
+  t->behind_deg = r.real("behind_deg", t->behind_deg, strictly_between(90.0, 180.0));
+  t->after_s = r.real("after_s", t->after_s, positive());
+  t->min_force_fraction = r.real("min_force_fraction", t->min_force_fraction, between(0.0, 1.0));
+  r.finish();
+}
+
 void read_governor(const Context& ctx, const YAML::Node& node, SafetyGovernorOptions* g) {
   MapReader r(ctx, node, "controller.governor");
   MapReader b(ctx, r.child("braking_limit"), "controller.governor.braking_limit");
@@ -343,6 +352,7 @@ void read_controller(const Context& ctx, const YAML::Node& node, ControllerOptio
   c->drive_backward = r.boolean("drive_backward", c->drive_backward);
   read_inputs(ctx, r.child("inputs"), &c->inputs);
   read_link_detour(ctx, r.child("link_detour"), &c->link_detour);
+  read_turn_round(ctx, r.child("turn_round"), &c->turn_round);
   read_governor(ctx, r.child("governor"), &c->governor);
   r.finish();
 }

@@ -41,6 +41,7 @@ void ControlDiagnostics::reset(double cycle_dt_s, bool leader, std::size_t retur
   remembered_returns = returns_remembered;
   giving_way = false;
   stall_relief = false;
+  turning_round = false;
   stall_back_off = false;
   back_off_room_m = kInfinity;
   back_off_curvature_per_m = 0.0;

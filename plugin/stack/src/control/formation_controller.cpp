@@ -17,6 +17,13 @@ MotionLimits generator_limits(const ControlCycleConfig& config) {
   return limits;
 }
 
+// A robot that drives backward follows a force behind it backwards: it has no turn round.
+TurnRoundOptions turn_round_options(const ControlCycleConfig& config) {
+  TurnRoundOptions options = config.controller.turn_round;
+  options.enabled = options.enabled && !config.controller.drive_backward;
+  return options;
+}
+
 }  // namespace
 
 FormationController::FormationController(const ControlCycleConfig& config, RobotIndex self)
@@ -31,6 +38,7 @@ FormationController::FormationController(const ControlCycleConfig& config, Robot
       environment_(config.scan, config.environment),
       governor_(config.controller.governor, config.formation, config.shape_offsets_leader_m, self, config.robot),
       motion_(config.robot.dynamics, generator_limits(config)),
+      turn_round_(turn_round_options(config), config.controller.max_total_force_N),
       command_hold_(config.controller.control_period_s) {}
 
 double FormationController::advance_clock(double now_s) {
@@ -109,6 +117,10 @@ void FormationController::step(const ControlInput& input, ControlOutput* out) {
   diag.total_world_N = total.value;
   diag.total_saturated = total.saturated;
   diag.total_robot_N = T_world_acting(input).rotate_to_child(total.value);
+  if (!is_leader()) {
+    diag.total_robot_N = turn_round_.apply(diag.total_robot_N, input.now_s, !diag.giving_way);
+    diag.turning_round = turn_round_.turning();
+  }
 
   const double hold_s = command_hold_.hold_s();
   const SpeedCaps caps = governor_.limit(input, inputs_, scan, frame, motion_, diag.dt_s, hold_s, &diag);

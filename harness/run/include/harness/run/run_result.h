@@ -53,6 +53,7 @@ struct RobotCycleRecord {
   formation::SafeStopReason safe_stop = formation::SafeStopReason::kNone;
   bool giving_way = false;
   bool stall_relief = false;
+  bool turning_round = false;
   Eigen::Vector2d structure_world_N = Eigen::Vector2d::Zero();    ///< SD_i
   Eigen::Vector2d environment_world_N = Eigen::Vector2d::Zero();  ///< E_i (followers)
   Eigen::Vector2d attraction_world_N = Eigen::Vector2d::Zero();   ///< G_L (the leader)

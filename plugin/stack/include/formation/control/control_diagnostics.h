@@ -43,7 +43,9 @@ struct ControlDiagnostics {
   ProcessedScan scan;            ///< points and segments the follower used
   Attraction attraction;         ///< G_L (leader)
   Eigen::Vector2d total_world_N = Eigen::Vector2d::Zero();  ///< F_i or F_L, saturated
-  Eigen::Vector2d total_robot_N = Eigen::Vector2d::Zero();  ///< the same in the robot frame
+  /// The force the governor and the motion generator act on, robot frame [N]: the total
+  /// in the frame the command acts in, all sideways while turning round (TurnRound).
+  Eigen::Vector2d total_robot_N = Eigen::Vector2d::Zero();
   bool total_saturated = false;
   /// Free distance ahead of the footprint that the braking-distance limit used [m]
   /// (+inf when no path ahead reaches a return, or the limit is off).
@@ -65,6 +67,8 @@ struct ControlDiagnostics {
   bool giving_way = false;
   /// The follower was stalled and is relieved (StallRelief).
   bool stall_relief = false;
+  /// The follower's force stayed behind it, and the whole force turns it round (TurnRound).
+  bool turning_round = false;
   /// The follower stalled while giving way and backed off this cycle
   /// (StallResponse::kBackOff), with this much of its own track behind it free of
   /// anything the braking limit knows of, its stop margin taken off [m] (+inf when not

@@ -3,6 +3,7 @@
 #include "formation/control/input_check.h"
 #include "formation/control/link_detour.h"
 #include "formation/control/safety_governor.h"
+#include "formation/control/turn_round.h"
 
 namespace formation {
 
@@ -21,6 +22,7 @@ struct ControllerOptions {
   bool drive_backward = false;
   InputCheckOptions inputs;
   LinkDetourOptions link_detour;
+  TurnRoundOptions turn_round;
   SafetyGovernorOptions governor;
 };
 

@@ -10,6 +10,7 @@
 #include "formation/control/memory_frame.h"
 #include "formation/control/safety_governor.h"
 #include "formation/control/structure_stage.h"
+#include "formation/control/turn_round.h"
 #include "formation/motion/motion_generator.h"
 
 namespace formation {
@@ -66,6 +67,7 @@ class FormationController {
   MemoryFrame memory_frame_;
   SafetyGovernor governor_;
   MotionGenerator motion_;
+  TurnRound turn_round_;
   CommandHold command_hold_;
   std::optional<double> last_cycle_s_;
   std::vector<Eigen::Vector2d> known_obstacles_robot_m_;  // storage reused

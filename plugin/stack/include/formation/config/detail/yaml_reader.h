@@ -48,6 +48,13 @@ inline Check between(double low, double high) {
     return v >= low && v <= high ? std::string() : problem.str();
   };
 }
+inline Check strictly_between(double low, double high) {
+  return [low, high](double v) {
+    std::ostringstream problem;
+    problem << "must be in (" << low << ", " << high << ")";
+    return v > low && v < high ? std::string() : problem.str();
+  };
+}
 
 inline std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
