@@ -77,7 +77,7 @@ controller:
   turn_round:              # a follower whose force stays behind it turns round towards it
     enabled: true
     behind_deg: 135.0        # "behind": the force's bearing from the heading is above this
-    after_s: 2.0             # ... for this long
+    after_s: 3.0             # ... for this long
     min_force_fraction: 0.1  # ... and the force is at least this part of max_total_force_N
   governor:
     braking_limit:         # speeds that stop the footprint short of every return, remembered return and teammate

@@ -288,14 +288,14 @@ TEST(LoadFormationConfig, ReadsTheTurnRoundOptions) {
   const FormationConfig defaults = parse_formation_config(kMinimal, "team.yaml");
   EXPECT_TRUE(defaults.controller.turn_round.enabled);
   EXPECT_DOUBLE_EQ(defaults.controller.turn_round.behind_deg, 135.0);
-  EXPECT_DOUBLE_EQ(defaults.controller.turn_round.after_s, 2.0);
+  EXPECT_DOUBLE_EQ(defaults.controller.turn_round.after_s, 3.0);
   EXPECT_DOUBLE_EQ(defaults.controller.turn_round.min_force_fraction, 0.1);
   const FormationConfig config = parse_formation_config(
-      with("controller: {turn_round: {enabled: false, behind_deg: 150, after_s: 3, min_force_fraction: 0.25}}\n"),
+      with("controller: {turn_round: {enabled: false, behind_deg: 150, after_s: 4.5, min_force_fraction: 0.25}}\n"),
       "team.yaml");
   EXPECT_FALSE(config.controller.turn_round.enabled);
   EXPECT_DOUBLE_EQ(config.controller.turn_round.behind_deg, 150.0);
-  EXPECT_DOUBLE_EQ(config.controller.turn_round.after_s, 3.0);
+  EXPECT_DOUBLE_EQ(config.controller.turn_round.after_s, 4.5);
   EXPECT_DOUBLE_EQ(config.controller.turn_round.min_force_fraction, 0.25);
   const std::string turn = "controller.turn_round.";
   const auto with_turn = [](const std::string& entry) { return with("controller: {turn_round: {" + entry + "}}\n"); };

@@ -13,7 +13,7 @@ struct TurnRoundOptions {
   /// [deg], in (90, 180).
   double behind_deg = 135.0;
   /// How long the force must stay behind before the robot turns round [s], > 0.
-  double after_s = 2.0;
+  double after_s = 3.0;
   /// A force below this fraction of controller.max_total_force_N never starts a turn
   /// round, in [0, 1].
   double min_force_fraction = 0.1;
