@@ -12,6 +12,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ namespace {
 
 // How often the driver logs its own timing (DriverTiming), on its clock [s].
 constexpr double kTimingLogPeriod_s = 10.0;
+// A follower still waiting for its inputs this long after it began to is logged [s]: at a
+// server's start its teammates take a few cycles to be heard.
+constexpr double kWaitLoggedAfter_s = 5.0;
 // The laser's geometry is asked for this many times, this far apart [us], before the
 // driver takes the laser to sit at the robot's centre: a laser driver that forwards the
 // request (rangertolaser to Stage's ranger) may not have it yet while the server starts on
@@ -346,6 +350,8 @@ void FormationDriver::PublishCycle(const DriverCycle& cycle) {
 void FormationDriver::Main() {
   formation::SafeStopReason reported = formation::SafeStopReason::kNone;
   double timing_logged_s = 0.0;
+  std::optional<double> waiting_since_s;
+  bool wait_logged = false;
   for (;;) {
     usleep(2000);
     pthread_testcancel();
@@ -361,6 +367,18 @@ void FormationDriver::Main() {
       PLAYER_MSG2(1, "formation: '%s' %s", core_->options().robot_name.c_str(), core_->take_timing().describe().c_str());
     }
     active_ = last_cycle_.active;
+    // A follower that waits long for its inputs is seen waiting, not silently idle.
+    if (last_cycle_.waiting_for.empty()) {
+      waiting_since_s.reset();
+      wait_logged = false;
+    } else {
+      if (!waiting_since_s) waiting_since_s = now_s;
+      if (!wait_logged && now_s - *waiting_since_s >= kWaitLoggedAfter_s) {
+        wait_logged = true;
+        PLAYER_WARN3("formation: '%s' has waited %.0f s for %s", core_->options().robot_name.c_str(),
+                     now_s - *waiting_since_s, last_cycle_.waiting_for.c_str());
+      }
+    }
     if (active_) SendVelocity(last_cycle_.command.px, last_cycle_.command.pa);
     if (last_cycle_.safe_stop != reported) {
       reported = last_cycle_.safe_stop;

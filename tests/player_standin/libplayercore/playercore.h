@@ -40,6 +40,7 @@
 #define PLAYER_WARN(msg) std::fprintf(stderr, "warning: " msg "\n")
 #define PLAYER_WARN1(msg, a) std::fprintf(stderr, "warning: " msg "\n", a)
 #define PLAYER_WARN2(msg, a, b) std::fprintf(stderr, "warning: " msg "\n", a, b)
+#define PLAYER_WARN3(msg, a, b, c) std::fprintf(stderr, "warning: " msg "\n", a, b, c)
 #define PLAYER_MSG1(level, msg, a) std::fprintf(stderr, msg "\n", a)
 #define PLAYER_MSG2(level, msg, a, b) std::fprintf(stderr, msg "\n", a, b)
 

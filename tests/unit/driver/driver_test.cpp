@@ -237,6 +237,27 @@ TEST(DriverCore, PlanningLeaderStopsWhileItsLaserIsQuietAndResumes) {
   EXPECT_EQ(c.safe_stop, SafeStopReason::kNone);
 }
 
+// An idle follower says what it waits for: its own state first, then a teammate's; once it
+// has both it drives and waits for nothing. An idle leader waits for a goal, which is no
+// input.
+TEST(DriverCore, AnIdleFollowerSaysWhatItWaitsFor) {
+  DriverCore left(parse_driver_options(block("left")));
+  DriverCycle c = left.cycle(0.0);
+  EXPECT_FALSE(c.active);
+  EXPECT_EQ(c.waiting_for, "its own state");
+  left.on_own_state(0.1, {-1.2, 0.9, 0.0}, {0.0, 0.0, 0.0});
+  c = left.cycle(0.1);
+  EXPECT_FALSE(c.active);
+  EXPECT_EQ(c.waiting_for, "a teammate's state");
+  left.on_teammate_state(0, 0.2, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+  left.on_scan(0.2, corridor_scan(), Pose2{{0.16, 0.0}, 0.0});
+  c = left.cycle(0.2);
+  EXPECT_TRUE(c.active);
+  EXPECT_EQ(c.waiting_for, "");
+  DriverCore leader(parse_driver_options(block("leader")));
+  EXPECT_EQ(leader.cycle(0.0).waiting_for, "");
+}
+
 TEST(DriverCore, FollowerBrakesOnStaleInputLaserOrTeammatesAndRecovers) {
   DriverCore core(parse_driver_options(block("left")));
   const auto feed = [&](double t, bool own, bool laser, bool team) {

@@ -148,6 +148,7 @@ DriverCycle DriverCore::run_cycle(double now_s) {
   result.active = options_.is_leader
                       ? goal_.has_value()
                       : own_.has_value() && std::any_of(team_.begin(), team_.end(), [](const auto& s) { return s.has_value(); });
+  if (!options_.is_leader && !result.active) result.waiting_for = own_ ? "a teammate's state" : "its own state";
   if (!result.active || !own_) return result;
   const InputCheckOptions& timeouts = options_.formation.controller.inputs;
   ControlInput& input = input_;

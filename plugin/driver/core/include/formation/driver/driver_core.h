@@ -32,6 +32,9 @@ struct DriverCycle {
   /// Whether the driver is driving: it has a goal (leader) or follows a leader with one;
   /// an idle driver sends nothing and lets CMD_VEL through.
   bool active = false;
+  /// What an idle follower waits for ("its own state", "a teammate's state"), for the log;
+  /// empty when active, and for a leader.
+  std::string waiting_for;
   /// The velocity for the "output" position2d [m/s, rad/s], robot frame.
   PlayerPose2d command;
   SafeStopReason safe_stop = SafeStopReason::kNone;
