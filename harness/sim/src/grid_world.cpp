@@ -9,17 +9,13 @@
 namespace harness {
 
 GridWorld::GridWorld(const formation::OccupancyMap& map)
-    : geometry_(map.geometry), occupied_(map.cells.size(), 0) {
+    : geometry_(map.geometry),
+      occupied_(map.cells.size(), 0),
+      occupied_in_block_(map.geometry.width, map.geometry.height) {
   for (std::size_t i = 0; i < map.cells.size(); ++i) {
-    occupied_[i] = map.cells[i] == formation::CellOccupancy::kOccupied ? 1 : 0;
-  }
-  block_columns_ = (geometry_.width + kBlockCells - 1) / kBlockCells;
-  block_rows_ = (geometry_.height + kBlockCells - 1) / kBlockCells;
-  block_occupied_.assign(static_cast<std::size_t>(block_columns_) * block_rows_, 0);
-  for (int y = 0; y < geometry_.height; ++y) {
-    for (int x = 0; x < geometry_.width; ++x) {
-      if (occupied({x, y})) block_occupied_[(y / kBlockCells) * block_columns_ + x / kBlockCells] = 1;
-    }
+    if (map.cells[i] != formation::CellOccupancy::kOccupied) continue;
+    occupied_[i] = 1;
+    occupied_in_block_.count(geometry_.from_linear(i), +1);
   }
 }
 
@@ -49,14 +45,8 @@ double GridWorld::ray_distance_m(const Eigen::Vector2d& origin_world_m, const Ei
   const double length = t_exit - t_enter - nudge;
   double hit = kInfinity;  // from the entry point [m]
   formation::traverse_marked_blocks(
-      geometry_.origin_world_m, r, kBlockCells, entry, direction_world, length,
-      [&](const formation::CellIndex& block) {
-        if (block.x < 0 || block.y < 0 || block.x >= block_columns_ || block.y >= block_rows_) {
-          return formation::BlockWalk::kStop;
-        }
-        return block_occupied_[block.y * block_columns_ + block.x] == 0 ? formation::BlockWalk::kSkip
-                                                                        : formation::BlockWalk::kCells;
-      },
+      geometry_.origin_world_m, r, formation::BlockCounts::kBlockCells, entry, direction_world, length,
+      [&](const formation::CellIndex& block) { return occupied_in_block_.walk(block, formation::BlockWalk::kStop); },
       [&](const formation::CellIndex& c, double t_m) {
         if (!geometry_.contains(c)) return false;
         if (occupied_[geometry_.linear(c)] == 0) return true;

@@ -142,10 +142,9 @@ double CollisionWorld::clearance_m(const OrientedBox& footprint, double below_m)
   fcl::DefaultDistanceData<double> data;
   data.result.min_distance = below_m;
   impl_->manager.distance(&robot, &data, fcl::DefaultDistanceFunction);
-  if (!(data.result.min_distance < below_m)) {
-    if (below_m == std::numeric_limits<double>::max()) return std::max(0.0, data.result.min_distance);
-    return clearance_m(footprint);
-  }
+  // No wall below the bound: it was too low, and only a walk without one tells.
+  const bool unbounded = below_m == std::numeric_limits<double>::max();
+  if (!unbounded && !(data.result.min_distance < below_m)) return clearance_m(footprint);
   return std::max(0.0, data.result.min_distance);
 }
 

@@ -12,7 +12,6 @@
 #include <exception>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -350,8 +349,8 @@ void FormationDriver::PublishCycle(const DriverCycle& cycle) {
 void FormationDriver::Main() {
   formation::SafeStopReason reported = formation::SafeStopReason::kNone;
   double timing_logged_s = 0.0;
-  std::optional<double> waiting_since_s;
-  bool wait_logged = false;
+  bool waiting = false, wait_logged = false;
+  double waiting_since_s = 0.0;
   for (;;) {
     usleep(2000);
     pthread_testcancel();
@@ -369,14 +368,16 @@ void FormationDriver::Main() {
     active_ = last_cycle_.active;
     // A follower that waits long for its inputs is seen waiting, not silently idle.
     if (last_cycle_.waiting_for.empty()) {
-      waiting_since_s.reset();
-      wait_logged = false;
+      waiting = wait_logged = false;
     } else {
-      if (!waiting_since_s) waiting_since_s = now_s;
-      if (!wait_logged && now_s - *waiting_since_s >= kWaitLoggedAfter_s) {
+      if (!waiting) {
+        waiting = true;
+        waiting_since_s = now_s;
+      }
+      if (!wait_logged && now_s - waiting_since_s >= kWaitLoggedAfter_s) {
         wait_logged = true;
         PLAYER_WARN3("formation: '%s' has waited %.0f s for %s", core_->options().robot_name.c_str(),
-                     now_s - *waiting_since_s, last_cycle_.waiting_for.c_str());
+                     now_s - waiting_since_s, last_cycle_.waiting_for.c_str());
       }
     }
     if (active_) SendVelocity(last_cycle_.command.px, last_cycle_.command.pa);

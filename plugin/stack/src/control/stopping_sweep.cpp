@@ -51,7 +51,8 @@ bool StoppingSweep::way_clear(const std::vector<Eigen::Vector2d>& points_robot_m
   const MotionLimits& limits = robot_.limits;
 
   // The poses of the way, to rest or for kLongestWay_s, and the box their centres keep to.
-  std::vector<Pose2> way;
+  std::vector<Pose2>& way = way_;
+  way.clear();
   Eigen::Vector2d low = Eigen::Vector2d::Zero(), high = Eigen::Vector2d::Zero();
   Pose2 T_now_robot;
   VelocityCommand v = velocity;
@@ -76,7 +77,8 @@ bool StoppingSweep::way_clear(const std::vector<Eigen::Vector2d>& points_robot_m
   }
   // Only a point within reach of that box comes within reach of a pose (a nanometre
   // added against rounding); most points are not, and are looked at once, not per pose.
-  std::vector<Eigen::Vector2d> near;
+  std::vector<Eigen::Vector2d>& near = near_;
+  near.clear();
   const double box_reach_m = reach_m + 1e-9;
   for (const Eigen::Vector2d& p : points_robot_m) {
     if ((p - p.cwiseMax(low).cwiseMin(high)).squaredNorm() <= box_reach_m * box_reach_m) near.push_back(p);

@@ -2,10 +2,14 @@
 
 #include <cmath>
 
+#include "formation/common/angle.h"
+
 namespace formation {
 
 TurnRound::TurnRound(const TurnRoundOptions& options, double max_total_force_N)
-    : options_(options), min_force_N_(options.min_force_fraction * max_total_force_N) {}
+    : options_(options),
+      behind_rad_(deg_to_rad(options.behind_deg)),
+      min_force_N_(options.min_force_fraction * max_total_force_N) {}
 
 void TurnRound::stop() {
   behind_since_s_.reset();
@@ -26,7 +30,7 @@ Eigen::Vector2d TurnRound::apply(const Eigen::Vector2d& force_robot_N, double no
     }
     return {0.0, direction_ * magnitude_N};
   }
-  const bool behind = std::abs(bearing_rad) > options_.behind_deg * M_PI / 180.0 && magnitude_N >= min_force_N_;
+  const bool behind = std::abs(bearing_rad) > behind_rad_ && magnitude_N >= min_force_N_;
   if (!behind) {
     behind_since_s_.reset();
     return force_robot_N;

@@ -20,9 +20,7 @@ GlobalObstacleMap::GlobalObstacleMap(const OccupancyGrid& prior, const Inflation
     : prior_(prior),
       inflated_(prior, inflation),
       score_(prior.geometry().cell_count(), 0),
-      block_columns_((prior.geometry().width + kBlockCells - 1) / kBlockCells),
-      block_rows_((prior.geometry().height + kBlockCells - 1) / kBlockCells),
-      scored_in_block_(static_cast<std::size_t>(block_columns_) * static_cast<std::size_t>(block_rows_), 0),
+      scored_in_block_(prior.geometry().width, prior.geometry().height),
       tolerance_cells_(std::max(1, static_cast<int>(std::ceil(prior_wall_tolerance_m / prior.geometry().resolution_m - 1e-9)))),
       range_m_(range_m),
       lethal_radius_m_(inflation.lethal_radius_m) {}
@@ -62,10 +60,7 @@ void GlobalObstacleMap::add_evidence(const CellIndex& c, int delta, std::vector<
   std::int8_t& score = score_[g.linear(c)];
   const int updated = std::clamp(score + delta, 0, kMaxScore);
   if (updated == score) return;
-  if ((score == 0) != (updated == 0)) {
-    std::uint16_t& scored = scored_in_block_[(c.y / kBlockCells) * block_columns_ + c.x / kBlockCells];
-    scored = updated == 0 ? scored - 1 : scored + 1;
-  }
+  if ((score == 0) != (updated == 0)) scored_in_block_.count(c, updated == 0 ? -1 : +1);
   score = static_cast<std::int8_t>(updated);
   if (updated >= kObstacleScore && !inflated_.occupied(c)) inflated_.set_occupied(c, true, changed);
   if (updated == 0 && inflated_.occupied(c)) inflated_.set_occupied(c, false, changed);
@@ -83,12 +78,8 @@ void GlobalObstacleMap::integrate(const LaserScan& scan, const Pose2& T_world_ro
     if (clear_until > 0.0) {
       // A cell with no evidence has none to lose: most blocks a beam crosses hold none.
       traverse_marked_blocks(
-          g.origin_world_m, g.resolution_m, kBlockCells, ray.origin_world_m, ray.direction_world, clear_until,
-          [&](const CellIndex& block) {
-            const bool on_grid = block.x >= 0 && block.y >= 0 && block.x < block_columns_ && block.y < block_rows_;
-            return on_grid && scored_in_block_[block.y * block_columns_ + block.x] != 0 ? BlockWalk::kCells
-                                                                                       : BlockWalk::kSkip;
-          },
+          g.origin_world_m, g.resolution_m, BlockCounts::kBlockCells, ray.origin_world_m, ray.direction_world,
+          clear_until, [&](const CellIndex& block) { return scored_in_block_.walk(block, BlockWalk::kSkip); },
           [&](const CellIndex& c, double) {
             if (c != hit_cell && g.contains(c) && score_[g.linear(c)] != 0) add_evidence(c, -1, changed);
             return true;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "formation/maps/occupancy_map.h"
+#include "formation/planning/block_counts.h"
 
 namespace harness {
 
@@ -12,8 +13,6 @@ namespace harness {
 /// and robots hit. Unknown cells are free. Outside the map there is nothing.
 class GridWorld {
  public:
-  static constexpr int kBlockCells = 8;
-
   explicit GridWorld(const formation::OccupancyMap& map);
 
   const formation::GridGeometry& geometry() const { return geometry_; }
@@ -26,18 +25,16 @@ class GridWorld {
   /// cell's boundary, exactly, or +inf when none lies within `max_range_m` [m]. A ray
   /// starting inside an occupied cell hits at 0.
   ///
-  /// The ray walks blocks of kBlockCells x kBlockCells cells (Amanatides and Woo's
-  /// traversal), and walks cell by cell only through the blocks that hold an occupied
-  /// cell; the result is that of walking every cell (a test checks).
+  /// The ray walks blocks of cells (Amanatides and Woo's traversal; BlockCounts), and
+  /// walks cell by cell only through the blocks that hold an occupied cell; the result is
+  /// that of walking every cell (a test checks).
   double ray_distance_m(const Eigen::Vector2d& origin_world_m, const Eigen::Vector2d& direction_world,
                         double max_range_m) const;
 
  private:
   formation::GridGeometry geometry_;
   std::vector<std::uint8_t> occupied_;
-  int block_columns_ = 0;
-  int block_rows_ = 0;
-  std::vector<std::uint8_t> block_occupied_;  // by block, row-major: 1 when any cell is occupied
+  formation::BlockCounts occupied_in_block_;
 };
 
 }  // namespace harness

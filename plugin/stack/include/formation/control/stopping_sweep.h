@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "formation/common/pose2.h"
 #include "formation/common/velocity_command.h"
 #include "formation/robot/robot_model.h"
 
@@ -43,6 +44,9 @@ class StoppingSweep {
                  double stop_from_s, double keep_m) const;
 
   RobotModel robot_;
+  // way_clear's storage, reused from call to call: the way's poses, the points near it.
+  mutable std::vector<Pose2> way_;
+  mutable std::vector<Eigen::Vector2d> near_;
 };
 
 }  // namespace formation

@@ -41,6 +41,7 @@ class TurnRound {
   void stop();
 
   TurnRoundOptions options_;
+  double behind_rad_;
   double min_force_N_;
   std::optional<double> behind_since_s_;
   int direction_ = 0;  // +1 to the left, -1 to the right, 0 not turning round

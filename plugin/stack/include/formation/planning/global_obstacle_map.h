@@ -6,6 +6,7 @@
 
 #include "formation/common/laser_scan.h"
 #include "formation/common/pose2.h"
+#include "formation/planning/block_counts.h"
 #include "formation/planning/inflated_obstacles.h"
 #include "formation/planning/occupancy_grid.h"
 
@@ -47,16 +48,11 @@ class GlobalObstacleMap {
  private:
   void add_evidence(const CellIndex& c, int delta, std::vector<CellIndex>* changed);
 
-  // Beams walk blocks of kBlockCells x kBlockCells cells, and cell by cell only where
-  // some cell has evidence to lose.
-  static constexpr int kBlockCells = 8;
-
   OccupancyGrid prior_;
   InflatedObstacles inflated_;
   std::vector<std::int8_t> score_;
-  int block_columns_ = 0;
-  int block_rows_ = 0;
-  std::vector<std::uint16_t> scored_in_block_;  // by block, row-major: cells with a score above 0
+  // Beams walk cell by cell only through blocks with a cell that has evidence to lose.
+  BlockCounts scored_in_block_;  // cells with a score above 0
   int tolerance_cells_ = 1;
   double range_m_;
   double lethal_radius_m_;
